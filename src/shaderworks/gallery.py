@@ -1,9 +1,11 @@
 """The gallery: render every example project and write one HTML page about them.
 
-Each example folder (``examples/<id>/shaderworks.toml``) becomes ``<id>.png`` (and, when the
-project is animated, ``<id>.gif``) plus a card on ``index.html`` with its title, the lecture
-slide it implements, its tunable parameters (from ``// @ui`` annotations and the project's
-values) and its GLSL source, syntax-highlighted.
+The examples ship inside the package (``shaderworks/examples``, found through
+:mod:`importlib.resources`, so an installed wheel renders them too; a checkout's top-level
+``examples/`` links there). Each example folder (``<id>/shaderworks.toml``) becomes
+``<id>.png`` (and, when the project is animated, ``<id>.gif``) plus a card on ``index.html``
+with its title, the lecture slide it implements, its tunable parameters (from ``// @ui``
+annotations and the project's values) and its GLSL source, syntax-highlighted.
 """
 
 from __future__ import annotations
@@ -12,6 +14,7 @@ import html
 import re
 from collections.abc import Sequence
 from dataclasses import dataclass, field
+from importlib import resources
 from pathlib import Path
 
 from shaderworks.errors import InputError
@@ -39,6 +42,18 @@ def _natural_key(name: str) -> list[object]:
 def _first_slide(slide: str) -> int:
     match = re.search(r"\d+", slide)
     return int(match.group()) if match else 10**6
+
+
+def examples_root() -> Path:
+    """The folder of the example projects shipped with shaderworks (package data)."""
+    root = resources.files("shaderworks") / "examples"
+    # Projects read their files through pathlib: they need a real folder, not a zip member.
+    if not isinstance(root, Path) or not root.is_dir():
+        raise InputError(
+            f"the shipped examples are not a folder on disk ({root})",
+            hint="install shaderworks from a wheel or a checkout, not as a zipped package",
+        )
+    return root
 
 
 def find_examples(root: Path, only: Sequence[str] | None = None) -> list[Path]:
@@ -189,12 +204,17 @@ details { margin-top: 0.4rem; } summary { cursor: pointer; font-family: monospac
 
 
 def write_gallery(
-    out: Path, *, examples: Path, only: Sequence[str] | None = None, progress: bool = True
+    out: Path,
+    *,
+    examples: Path | None = None,
+    only: Sequence[str] | None = None,
+    progress: bool = True,
 ) -> Path:
-    """Render the examples under ``examples`` into ``out``; returns ``out/index.html``."""
+    """Render the examples under ``examples`` (default: the shipped ones) into ``out``;
+    returns ``out/index.html``."""
     from pygments.formatters import HtmlFormatter
 
-    folders = find_examples(examples, only)
+    folders = find_examples(examples_root() if examples is None else examples, only)
     projects = {folder: load_project(folder) for folder in folders}  # validate all first
     if not only:  # in lecture order: by the first slide number, then by id
         folders.sort(key=lambda f: (_first_slide(projects[f].slide), _natural_key(f.name)))

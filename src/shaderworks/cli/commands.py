@@ -369,20 +369,8 @@ def cmd_new(args: argparse.Namespace) -> int:
     return 0
 
 
-def examples_root() -> Path:
-    """The repository's examples/ folder (the demo and the gallery render from it)."""
-    here = Path(__file__).resolve()
-    for parent in here.parents:
-        candidate = parent / "examples"
-        if (candidate / "brick-3").is_dir():
-            return candidate
-    raise InputError(
-        "cannot find the examples/ folder", hint="run from a checkout of the shaderworks repository"
-    )
-
-
 def cmd_demo(args: argparse.Namespace) -> int:
-    from shaderworks.gallery import write_gallery
+    from shaderworks.gallery import examples_root, write_gallery
     from shaderworks.io.writers import write_image
     from shaderworks.project.runner import ProjectRunner
 
@@ -390,7 +378,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
     runner = ProjectRunner.open(examples_root() / "brick-3")
     path = write_image(out / "brick.png", runner.render_frame_uint8(0))
     print(f"the lecture's brick shader on a plane and a lit sphere: {path.resolve()}")
-    index = write_gallery(out / "gallery", examples=examples_root())
+    index = write_gallery(out / "gallery")
     print(f"the gallery of every example: {index.resolve()}")
     return 0
 
@@ -398,7 +386,7 @@ def cmd_demo(args: argparse.Namespace) -> int:
 def cmd_gallery(args: argparse.Namespace) -> int:
     from shaderworks.gallery import write_gallery
 
-    root = Path(args.examples) if args.examples else examples_root()
+    root = Path(args.examples) if args.examples else None  # None: the shipped examples
     only = [name for part in args.only for name in part.split(",") if name] if args.only else None
     index = write_gallery(Path(args.output), examples=root, only=only)
     print(index)

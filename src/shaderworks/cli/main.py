@@ -338,7 +338,9 @@ def build_parser() -> argparse.ArgumentParser:
         "gallery", help="render every example project and write an HTML gallery page"
     )
     gallery.add_argument("-o", "--output", default="out/gallery", help="output folder")
-    gallery.add_argument("--examples", help="folder of example projects (default: examples/)")
+    gallery.add_argument(
+        "--examples", help="folder of example projects (default: the ones shipped with shaderworks)"
+    )
     gallery.add_argument(
         "--only", action="append", metavar="ID[,ID]", help="render only these examples"
     )
