@@ -25,10 +25,13 @@ def pytest_addoption(parser: pytest.Parser) -> None:
 def no_gl_error_left():
     """Every test, GL or not, must leave no GL error behind (a pending one poisons the next)."""
     yield
-    import shaderworks.gl.context as context
+    import threading
 
-    if context._CONTEXT is not None:
-        error = context._CONTEXT.error
+    from shaderworks.gl.session import session
+
+    owner = session().owner
+    if session().started and owner is not None and owner[0] == threading.get_ident():
+        error = session().context.error
         assert error == "GL_NO_ERROR", f"the test left {error} pending"
 
 

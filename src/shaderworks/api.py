@@ -7,6 +7,7 @@ repeated calls with the same sources reuse the compiled program, buffers and tar
 from __future__ import annotations
 
 import os
+import weakref
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -19,7 +20,7 @@ from shaderworks.gl.context import get_context
 from shaderworks.gl.feedback import Capture, run_capture
 from shaderworks.gl.gltypes import is_sampler
 from shaderworks.gl.program import CompiledProgram, ProgramRequest, build_program, request_from
-from shaderworks.gl.targets import cached_target, check_size
+from shaderworks.gl.targets import check_size, lease_target, return_target
 from shaderworks.gl.textures import texture_from_file
 from shaderworks.glsl.source import ShaderSource
 from shaderworks.image import Image, as_image
@@ -27,27 +28,12 @@ from shaderworks.scene.camera import Camera, parse_camera
 from shaderworks.scene.frame import FrameMatrices, FrameState
 from shaderworks.scene.light import Light
 from shaderworks.scene.mesh import Mesh
-from shaderworks.scene.mesh import load_mesh as _load_mesh_uncached
+from shaderworks.scene.mesh import load_mesh as _load_mesh
 
 ShaderArg = str | os.PathLike[str] | ShaderSource | None
-_MESH_CACHE: dict[tuple[str, float], Mesh] = {}
 
-
-def load_mesh(spec: str | os.PathLike[str] | Mesh, **options: object) -> Mesh:
-    """A built-in mesh by name (``sphere``, ``plane``...) or a mesh file (OBJ, PLY, STL, GLB...).
-
-    Results are cached (files until they change), so repeated renders upload a mesh once.
-    """
-    if isinstance(spec, Mesh):
-        return spec
-    path = Path(spec)
-    mtime = path.stat().st_mtime if path.is_file() else 0.0
-    key = (str(spec) + repr(sorted(options.items())), mtime)
-    mesh = _MESH_CACHE.get(key)
-    if mesh is None:
-        mesh = _load_mesh_uncached(spec, **options)
-        _MESH_CACHE[key] = mesh
-    return mesh
+load_mesh = _load_mesh
+"""The one mesh loader (:func:`shaderworks.scene.mesh.load_mesh`): immutable, cached meshes."""
 
 
 def _shader(value: ShaderArg) -> str | ShaderSource | None:
@@ -201,15 +187,31 @@ def _sampler_textures(compiled: CompiledProgram, uniforms: Mapping[str, object])
 
 
 class Renderer:
-    """Renders a :class:`DrawSpec`, frame after frame, reusing everything between frames."""
+    """Renders a :class:`DrawSpec`, frame after frame, reusing everything between frames.
+
+    The renderer holds its own render target (leased from the GL session, so no other
+    renderer draws into it) until :meth:`close`, the end of a ``with`` block, or garbage
+    collection gives it back for reuse.
+    """
 
     def __init__(self, spec: DrawSpec, *, color_format: str = "rgba32f") -> None:
         """``color_format="rgba8"`` renders into an 8-bit target: for 8-bit outputs (PNG,
         GIF, MP4) it gives the same pixels and reads back several times faster."""
         self.spec = spec
         self.compiled = build_program(spec.request)
-        self.target = cached_target(spec.size, (("color", color_format),), True, "screen")
         self.textures = _sampler_textures(self.compiled, spec.uniforms)
+        self.target = lease_target(spec.size, (("color", color_format),), True, "screen")
+        self._lease = weakref.finalize(self, return_target, self.target)
+
+    def close(self) -> None:
+        """Give the render target back (the renderer cannot draw afterwards)."""
+        self._lease()
+
+    def __enter__(self) -> Renderer:
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.close()
 
     def frame_uint8(self, *, components: int = 4, **options: object) -> np.ndarray:
         """Like :meth:`frame`, read back as 8-bit (H, W, components): 3 drops alpha (video)."""
@@ -222,6 +224,8 @@ class Renderer:
         return as_image(self.target.read())
 
     def _draw(self, *, time: float | None = None, frame: int | None = None, camera=None) -> None:
+        if not self._lease.alive:
+            raise InputError("this Renderer was closed", hint="make a new Renderer(spec)")
         spec = self.spec
         state = spec.frame_state(time=time, frame=frame)
         if camera is not None:
@@ -256,7 +260,8 @@ def render(
     ``output_primitive`` and ``max_vertices`` (legacy geometry shaders).
     """
     spec = make_draw(vertex, fragment, geometry, **options)  # type: ignore[arg-type]
-    return Renderer(spec).frame()
+    with Renderer(spec) as renderer:
+        return renderer.frame()
 
 
 def capture(

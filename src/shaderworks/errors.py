@@ -48,6 +48,14 @@ class GLUnavailableError(ShaderworksError):
     """No OpenGL context could be created (Mesa EGL missing)."""
 
 
+class GLThreadError(ShaderworksError):
+    """The GL context was used from a thread other than the one it is current in."""
+
+
+class GLWorkerError(ShaderworksError):
+    """A GL worker was closed, or the work sent to it could not be run there."""
+
+
 def did_you_mean(word: str, choices: list[str] | tuple[str, ...] | set[str]) -> str | None:
     """Return a 'did you mean ...?' hint for a misspelt name, or None."""
     import difflib

@@ -5,15 +5,12 @@ This package (``shaderworks.gl``) is the only one that imports moderngl.
 
 from __future__ import annotations
 
-import os
 from dataclasses import dataclass
 from typing import Any
 
 import moderngl
 
-from shaderworks.errors import GLUnavailableError
-
-_CONTEXT: moderngl.Context | None = None
+from shaderworks.gl.session import session
 
 # Limits worth knowing when writing geometry shaders and multi-target passes.
 _LIMITS = {
@@ -33,23 +30,12 @@ _LIMITS = {
 
 
 def get_context() -> moderngl.Context:
-    """The process-wide headless context (EGL; ``SHADERWORKS_GL_BACKEND`` overrides)."""
-    global _CONTEXT
-    if _CONTEXT is None:
-        backend = os.environ.get("SHADERWORKS_GL_BACKEND", "egl")
-        try:
-            kwargs: dict[str, Any] = {"standalone": True, "require": 330}
-            if backend:
-                kwargs["backend"] = backend
-            _CONTEXT = moderngl.create_context(**kwargs)
-        except Exception as exc:  # the driver raises plain Exceptions with varied text
-            raise GLUnavailableError(
-                f"cannot create a headless OpenGL context ({backend}): {exc}",
-                hint="install Mesa's EGL: apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri "
-                "(make demo / make test do this), or run `shaderworks doctor`",
-            ) from exc
-        _CONTEXT.gc_mode = "auto"
-    return _CONTEXT
+    """The process-wide headless context (EGL; ``SHADERWORKS_GL_BACKEND`` overrides).
+
+    Owned by :func:`shaderworks.gl.session.session`; from a thread other than the one that
+    holds it, this raises :class:`~shaderworks.errors.GLThreadError`.
+    """
+    return session().context
 
 
 @dataclass

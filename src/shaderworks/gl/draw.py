@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import warnings
-from collections import OrderedDict
+import weakref
 from collections.abc import Mapping
 from dataclasses import dataclass
 
@@ -14,6 +14,7 @@ from shaderworks.errors import InputError, UniformError, did_you_mean
 from shaderworks.gl.context import get_context
 from shaderworks.gl.gltypes import is_sampler
 from shaderworks.gl.program import CompiledProgram
+from shaderworks.gl.session import session
 from shaderworks.gl.targets import RenderTarget
 from shaderworks.scene.frame import BUILTIN_UNIFORMS, FrameMatrices, builtin_value
 from shaderworks.scene.mesh import Mesh
@@ -94,22 +95,36 @@ class PassState:
 
 
 class MeshBuffers:
-    """GPU copies of a mesh's arrays and of its index buffer per primitive."""
+    """GPU copies of a mesh's arrays and of its index buffer per primitive.
+
+    Holds the mesh only weakly: the copies belong to the mesh's lifetime (a :class:`Mesh` is
+    immutable, so they never go stale) and leave the session's cache when it dies.
+    """
 
     def __init__(self, mesh: Mesh) -> None:
-        ctx = get_context()
-        self.mesh = mesh
+        self._ctx = get_context()
+        self._mesh = weakref.ref(mesh)
         self.vbos: dict[str, moderngl.Buffer] = {}
         self.indices: dict[str, moderngl.Buffer] = {}
         self.counts: dict[str, int] = {}
-        self._ctx = ctx
+
+    @property
+    def mesh(self) -> Mesh:
+        mesh = self._mesh()
+        if mesh is None:  # cannot happen while a caller passes the mesh in
+            raise InputError("the mesh of these buffers no longer exists")
+        return mesh
+
+    def belongs_to(self, mesh: Mesh) -> bool:
+        return self._mesh() is mesh
 
     def vbo(self, array_name: str) -> moderngl.Buffer:
         buffer = self.vbos.get(array_name)
         if buffer is None:
-            data = getattr(self.mesh, array_name, None)
+            mesh = self.mesh
+            data = getattr(mesh, array_name, None)
             if data is None:
-                count = len(self.mesh.positions)
+                count = len(mesh.positions)
                 width = 4 if array_name in ("colors", "tangents") else 3
                 data = np.ones((count, width), dtype=np.float32)
                 if array_name == "tangents":
@@ -121,33 +136,40 @@ class MeshBuffers:
     def index(self, primitive: str) -> tuple[moderngl.Buffer, int]:
         buffer = self.indices.get(primitive)
         if buffer is None:
-            if self.mesh.sequential:
+            mesh = self.mesh
+            if mesh.sequential:
                 # an attribute-less draw (mesh = "none"): vertices 0..N-1 in any primitive
-                data = np.arange(self.mesh.vertex_count, dtype=np.uint32)
+                data = np.arange(mesh.vertex_count, dtype=np.uint32)
             else:
-                data = np.ascontiguousarray(index_buffer(self.mesh, primitive), dtype=np.uint32)
+                data = np.ascontiguousarray(index_buffer(mesh, primitive), dtype=np.uint32)
             buffer = self._ctx.buffer(data.tobytes())
             self.indices[primitive] = buffer
             self.counts[primitive] = int(data.size)
         return buffer, self.counts[primitive]
 
 
-_MESH_CACHE: OrderedDict[int, MeshBuffers] = OrderedDict()
+def _mesh_nbytes(mesh: Mesh) -> int:
+    """What the GPU copies of a mesh take, about (every attribute array and the triangles)."""
+    return mesh.vertex_count * 4 * (3 + 3 + 2 + 4 + 4) + mesh.indices.nbytes
+
+
+def _forget_mesh(key: int) -> None:
+    # runs when the mesh dies (any thread): only drops references, the GL work is deferred
+    cache = session()
+    cache.meshes.pop(key)
+    cache.vertex_arrays.discard_where(lambda k: k[1] == key)
 
 
 def mesh_buffers(mesh: Mesh) -> MeshBuffers:
-    """Upload a mesh once; the cache holds the mesh so its id stays unique while cached."""
+    """The GPU copies of ``mesh``, uploaded once while the mesh lives (and stays cached)."""
+    cache = session().meshes
     key = id(mesh)
-    entry = _MESH_CACHE.get(key)
-    if entry is not None and entry.mesh is mesh:
-        _MESH_CACHE.move_to_end(key)
+    entry = cache.get(key)
+    if entry is not None and entry.belongs_to(mesh):
         return entry
     entry = MeshBuffers(mesh)
-    _MESH_CACHE[key] = entry
-    while len(_MESH_CACHE) > 32:
-        _, old = _MESH_CACHE.popitem(last=False)
-        for buffer in [*old.vbos.values(), *old.indices.values()]:
-            buffer.release()
+    weakref.finalize(mesh, _forget_mesh, key)
+    cache.put(key, entry, _mesh_nbytes(mesh))
     return entry
 
 
@@ -172,10 +194,12 @@ def vertex_array(
             f"unknown primitive {primitive!r}",
             hint="use one of " + ", ".join(MODES),
         )
-    key = ("vao", id(mesh), primitive)
-    cached = compiled.cache.get(key)
-    if cached is not None and cached[2] is mesh:  # type: ignore[index]
-        return cached[0], cached[1]  # type: ignore[index]
+    cache = session().vertex_arrays
+    key = (id(compiled.program), id(mesh), primitive)
+    cached = cache.get(key)
+    # the entry holds the program (so its id is not reused) and the mesh weakly
+    if cached is not None and cached[2]() is mesh and cached[0].program is compiled.program:
+        return cached[0], cached[1]
     buffers = mesh_buffers(mesh)
     content = []
     for name, attribute in compiled.attributes.items():
@@ -185,7 +209,7 @@ def vertex_array(
         content.append((buffers.vbo(array), _ARRAY_FORMATS[array], name))
     index, count = buffers.index(primitive)
     vao = get_context().vertex_array(compiled.program, content, index, index_element_size=4)
-    compiled.cache[key] = (vao, count, mesh)
+    cache.put(key, (vao, count, weakref.ref(mesh)))
     return vao, count
 
 
@@ -320,6 +344,7 @@ def draw(
     instances: int = 1,
 ) -> None:
     """Clear (as the state says) and draw ``mesh`` into ``target``."""
+    session().collect()
     vao, count = vertex_array(compiled, mesh, primitive)
     apply_uniforms(compiled, matrices, uniforms, textures or {}, place=place, places=places)
     fbo = target.framebuffer

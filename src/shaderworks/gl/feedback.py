@@ -12,6 +12,8 @@ from shaderworks.errors import GLSLError, InputError
 from shaderworks.gl.context import get_context
 from shaderworks.gl.draw import MODES, apply_uniforms, vertex_array
 from shaderworks.gl.program import CompiledProgram
+from shaderworks.gl.session import session
+from shaderworks.gl.targets import parking_framebuffer
 from shaderworks.image import png_bytes
 from shaderworks.scene.frame import FrameMatrices
 from shaderworks.scene.mesh import Mesh
@@ -105,18 +107,6 @@ def varying_layout(compiled: CompiledProgram) -> list[tuple[str, int, str]]:
     return layout
 
 
-_CAPTURE_FBO: moderngl.Framebuffer | None = None
-
-
-def _capture_framebuffer() -> moderngl.Framebuffer:
-    # A surfaceless context has no default framebuffer; transform feedback draws still need one.
-    global _CAPTURE_FBO
-    if _CAPTURE_FBO is None:
-        ctx = get_context()
-        _CAPTURE_FBO = ctx.framebuffer(color_attachments=[ctx.texture((1, 1), 4)])
-    return _CAPTURE_FBO
-
-
 def run_capture(
     compiled: CompiledProgram,
     mesh: Mesh,
@@ -130,6 +120,7 @@ def run_capture(
     instances: int = 1,
 ) -> Capture:
     """Draw with rasterisation off and read back what transform feedback wrote."""
+    session().collect()
     ctx = get_context()
     layout = varying_layout(compiled)
     stride = sum(components * 4 for _, components, _ in layout)
@@ -150,7 +141,8 @@ def run_capture(
         bound = count * per_primitive * instances
     buffer = ctx.buffer(reserve=max(stride, bound * stride))
     apply_uniforms(compiled, matrices, uniforms, textures or {}, place=place, places=places)
-    _capture_framebuffer().use()
+    # A surfaceless context has no default framebuffer; transform feedback draws need one.
+    parking_framebuffer().use()
     query = ctx.query(primitives=True)
     with query:
         vao.transform(buffer, mode=MODES[primitive], vertices=count, instances=instances)

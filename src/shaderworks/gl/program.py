@@ -6,6 +6,7 @@ user's file and line (through includes, injected defines and the legacy conversi
 
 from __future__ import annotations
 
+import os
 import re
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -16,6 +17,7 @@ import moderngl
 from shaderworks.errors import GLSLError
 from shaderworks.gl.context import get_context
 from shaderworks.gl.gltypes import glsl_type_name
+from shaderworks.gl.session import session
 from shaderworks.glsl import legacy
 from shaderworks.glsl.annotations import UniformControl, uniform_controls
 from shaderworks.glsl.declarations import UniformDeclaration, declared_uniforms
@@ -59,6 +61,7 @@ class StageSource:
     text: str
     line_map: list[LineOrigin]
     name: str
+    renamed: dict[str, str] = field(default_factory=dict)  # user name -> name in the GLSL
 
     def origin(self, line: int) -> LineOrigin:
         if 1 <= line <= len(self.line_map):
@@ -87,7 +90,6 @@ class CompiledProgram:
     input_primitive: str | None = None
     renamed: dict[str, str] = field(default_factory=dict)  # user name -> name in the GLSL
     controls: dict[str, UniformControl] = field(default_factory=dict)  # from // @ui
-    cache: dict[object, object] = field(default_factory=dict)  # VAOs etc. built for it
 
 
 @dataclass(frozen=True)
@@ -134,24 +136,94 @@ def split_multistage(source: ShaderSource) -> dict[Stage, ShaderSource]:
     return {stage: source for stage in STAGES if stage in found}
 
 
-_PROGRAM_CACHE: dict[tuple[object, ...], CompiledProgram] = {}
+Dependency = tuple[str, int, int]  # (file, st_mtime_ns, st_size) of a file a program read
+
+
+def _stat(path: str) -> Dependency:
+    try:
+        info = os.stat(path)
+    except OSError:
+        return (path, -1, -1)
+    return (path, info.st_mtime_ns, info.st_size)
+
+
+def _unchanged(dependencies: Sequence[Dependency]) -> bool:
+    return all(_stat(dependency[0]) == dependency for dependency in dependencies)
+
+
+def _program_key(stages: Mapping[Stage, StageSource], request: ProgramRequest) -> tuple:
+    """What the driver is given: the final text of each stage (and where its lines came
+    from, which error messages and @ui places show), plus the captured varyings."""
+    return (
+        tuple((stage, s.name, s.text, tuple(s.line_map)) for stage, s in stages.items()),
+        request.varyings,
+    )
+
+
+def _program_nbytes(stages: Mapping[Stage, StageSource]) -> int:
+    # an estimate: the driver's compiled code and reflection grow with the source
+    return 256 * 1024 + 16 * sum(len(s.text) for s in stages.values())
 
 
 def build_program(request: ProgramRequest) -> CompiledProgram:
-    """Compile and link (or return the cached program for the same sources and options)."""
-    key = request.key()
-    cached = _PROGRAM_CACHE.get(key)
-    if cached is not None:
-        return cached
-    compiled = _compile(request)
-    _PROGRAM_CACHE[key] = compiled
+    """Compile and link, or return the cached program for the same sources and options.
+
+    Two cache levels in the GL session: the request (the user's texts and options) maps to
+    the files it read, with their modification times and sizes, and to the key of the final
+    preprocessed text; that key maps to the linked program. An edited ``#include``d file is
+    seen on the next call (its stat changed), and two requests that preprocess to the same
+    text share one program.
+    """
+    owner = session()
+    owner.collect()
+    request_key = request.key()
+    known = owner.program_requests.get(request_key)
+    if known is not None:
+        dependencies, program_key = known
+        if _unchanged(dependencies):
+            compiled = owner.programs.get(program_key)
+            if compiled is not None:
+                return compiled
+    stages, dependencies = _prepare_with_dependencies(request)
+    program_key = _program_key(stages, request)
+    compiled = owner.programs.get(program_key)
+    if compiled is None:
+        compiled = _compile(request, stages)
+        owner.programs.put(program_key, compiled, _program_nbytes(stages))
+    owner.program_requests.put(
+        request_key, (dependencies, program_key), sum(len(t) for t in _texts(request))
+    )
     return compiled
 
 
+def _texts(request: ProgramRequest) -> list[str]:
+    return [src.text for src in (request.vertex, request.geometry, request.fragment) if src]
+
+
+def _prepare_with_dependencies(
+    request: ProgramRequest,
+) -> tuple[dict[Stage, StageSource], tuple[Dependency, ...]]:
+    """:func:`prepare_stages` plus the stat of every file the preprocessing read."""
+    files: list[str] = []
+    stages = prepare_stages(request, files=files)
+    seen: dict[str, Dependency] = {}
+    for path in files:
+        if path not in seen:
+            seen[path] = _stat(path)
+    return stages, tuple(seen.values())
+
+
 def prepare_stages(
-    request: ProgramRequest, renamed: dict[str, str] | None = None
+    request: ProgramRequest,
+    renamed: dict[str, str] | None = None,
+    *,
+    files: list[str] | None = None,
 ) -> dict[Stage, StageSource]:
-    """Preprocess and up-convert every stage; no GL needed (``convert-legacy`` uses this)."""
+    """Preprocess and up-convert every stage; no GL needed (``convert-legacy`` uses this).
+
+    ``files``, when given, receives the path of every file read (the stages' own files and
+    everything they include).
+    """
     renamed = {} if renamed is None else renamed
     given: dict[Stage, ShaderSource] = {}
     for stage in STAGES:
@@ -177,6 +249,11 @@ def prepare_stages(
         stage: preprocess(src, stage=stage, defines=defines, project_root=request.project_root)
         for stage, src in given.items()
     }
+    if files is not None:
+        for stage, src in given.items():
+            if src.path is not None:
+                files.append(str(src.path))
+            files.extend(_included_paths(pre[stage]))
     modern_versions = [
         p.version
         for p in pre.values()
@@ -203,8 +280,25 @@ def prepare_stages(
         renamed.update(conv.renamed)
         origins = pre[stage].line_map
         line_map = [origins[i] if i is not None and i < len(origins) else None for i in conv.origin]
-        stages[stage] = StageSource(stage, conv.text, line_map, given[stage].name)
+        stages[stage] = StageSource(
+            stage, conv.text, line_map, given[stage].name, dict(conv.renamed)
+        )
     return stages
+
+
+def _included_paths(pre: Preprocessed) -> list[str]:
+    """Absolute paths of the files a preprocessed stage included."""
+    paths = getattr(pre, "paths", None)
+    if paths is not None:
+        return [str(p) for p in paths]
+    library = library_root()
+    found = []
+    for name in pre.files[1:]:  # the first is the stage's own source
+        if name.startswith("<shaderworks/") and name.endswith(">"):
+            found.append(str((library / name[len("<shaderworks/") : -1]).resolve()))
+        else:
+            found.append(str(Path(name).resolve()))
+    return found
 
 
 _LAYOUT_OUT = re.compile(r"layout\s*\(([^)]*)\)\s*out\s*;")
@@ -307,9 +401,10 @@ def _split_moderngl_error(message: str) -> list[tuple[str | None, str]]:
     return parts
 
 
-def _compile(request: ProgramRequest) -> CompiledProgram:
+def _compile(request: ProgramRequest, stages: dict[Stage, StageSource]) -> CompiledProgram:
     renamed: dict[str, str] = {}
-    stages = prepare_stages(request, renamed)
+    for stage in stages.values():
+        renamed.update(stage.renamed)
     ctx = get_context()
     kwargs = {f"{stage}_shader": s.text for stage, s in stages.items()}
     try:

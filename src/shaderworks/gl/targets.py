@@ -22,8 +22,7 @@ from __future__ import annotations
 import contextlib
 import ctypes
 import ctypes.util
-from collections import OrderedDict
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass
 from functools import cache
 
@@ -32,6 +31,7 @@ import numpy as np
 
 from shaderworks.errors import InputError
 from shaderworks.gl.context import get_context
+from shaderworks.gl.session import session
 
 # GL enums used by the raw calls below.
 _GL_TEXTURE_2D_ARRAY = 0x8C1A
@@ -206,9 +206,22 @@ class _LayeredDepth:
             self.glo = 0
 
     def __del__(self) -> None:
-        # like moderngl's objects in gc_mode "auto": freed with the target that held it
-        with contextlib.suppress(Exception):  # at shutdown ctypes or the context may be gone
-            self.release()
+        # Like moderngl's own objects: queued, and deleted on the context's thread.
+        if self.glo:
+            with contextlib.suppress(Exception):  # at shutdown the session may be gone
+                session().defer(_TextureDeletion(self.glo))
+            self.glo = 0
+
+
+class _TextureDeletion:
+    """Deletes one raw texture name (run by the session on the thread owning the context)."""
+
+    def __init__(self, glo: int) -> None:
+        self.glo = glo
+
+    def __call__(self) -> None:
+        handle = ctypes.c_uint(self.glo)
+        _gl_function("glDeleteTextures")(1, ctypes.byref(handle))
 
 
 def check_size(size: Sequence[int], *, place: str = "size") -> tuple[int, int]:
@@ -300,6 +313,23 @@ class RenderTarget:
             )
         self._cube_maps: dict[str, moderngl.TextureCube] = {}
         self._cube_stale: set[str] = set()
+
+    @property
+    def color_formats(self) -> list[tuple[str, str]]:
+        """(attachment name, colour format) of each colour attachment, in order."""
+        return [(a.name, a.format) for a in self.attachments]
+
+    @property
+    def nbytes(self) -> int:
+        """GPU memory the attachments take (what the session's caches count)."""
+        width, height = self.size
+        texel = 0
+        for attachment in self.attachments:
+            components, dtype = COLOR_FORMATS[attachment.format]
+            texel += components * int(dtype[1])
+        if self.depth is not None:
+            texel += 4
+        return width * height * self.layers * texel
 
     @property
     def layered(self) -> bool:
@@ -428,7 +458,7 @@ class RenderTarget:
     def release(self) -> None:
         # moderngl re-binds "its" bound framebuffer after creating others: never leave it
         # pointing at a deleted one (GL_INVALID_OPERATION on the next target made)
-        _parking_framebuffer().use()
+        parking_framebuffer().use()
         self._framebuffer.release()
         for attachment in self.attachments:
             attachment.texture.release()
@@ -439,32 +469,63 @@ class RenderTarget:
             self.depth.release()
 
 
-_PARKING: list[moderngl.Framebuffer] = []
+_PARKING: dict[int, moderngl.Framebuffer] = {}
 
 
-def _parking_framebuffer() -> moderngl.Framebuffer:
-    """A 1x1 framebuffer that stays bound while others are released."""
-    if not _PARKING:
-        ctx = get_context()
-        _PARKING.append(ctx.framebuffer(color_attachments=[ctx.texture((1, 1), 4)]))
-    return _PARKING[0]
+def parking_framebuffer() -> moderngl.Framebuffer:
+    """A 1x1 framebuffer that stays bound while others are released (one per context)."""
+    ctx = get_context()
+    fbo = _PARKING.get(id(ctx))
+    if fbo is None:
+        fbo = ctx.framebuffer(color_attachments=[ctx.texture((1, 1), 4)])
+        _PARKING[id(ctx)] = fbo
+    return fbo
 
 
-_TARGET_CACHE: OrderedDict[tuple[object, ...], RenderTarget] = OrderedDict()
+TargetShape = tuple[tuple[int, int], tuple[tuple[str, str], ...], bool, str]
 
 
-def cached_target(
+def lease_target(
     size: tuple[int, int], colors: Sequence[tuple[str, str]], depth: bool, name: str
 ) -> RenderTarget:
-    """Reuse a target of the same shape between calls (a loop of renders allocates once)."""
-    key = (tuple(size), tuple(colors), depth, name)
-    target = _TARGET_CACHE.get(key)
+    """A render target of this shape for the caller alone, reused from earlier leases.
+
+    Give it back with :func:`return_target` when done (a :class:`Renderer` does so when it
+    is closed or collected): it then waits in the session's bounded ``free-targets`` cache
+    for the next lease of the same shape. A target is never handed to two holders at once.
+    """
+    pool = session().targets
+    shape: TargetShape = (
+        (int(size[0]), int(size[1])),
+        tuple((str(a), str(f)) for a, f in colors),
+        bool(depth),
+        name,
+    )
+    target = pool.take(lambda key: key[0] == shape)
     if target is not None:
-        _TARGET_CACHE.move_to_end(key)
         return target
-    while len(_TARGET_CACHE) >= 16:  # release the least recently used, never the new one
-        _, old = _TARGET_CACHE.popitem(last=False)
-        old.release()
-    target = RenderTarget(size, colors, depth=depth, name=name)
-    _TARGET_CACHE[key] = target
-    return target
+    session().collect()
+    return RenderTarget(size, colors, depth=depth, name=name)
+
+
+def return_target(target: RenderTarget) -> None:
+    """Hand a leased target back to the pool (safe from any thread: no GL call here)."""
+    shape: TargetShape = (
+        target.size,
+        tuple(target.color_formats),
+        target.depth is not None,
+        target.name,
+    )
+    session().targets.put((shape, id(target)), target, target.nbytes)
+
+
+@contextlib.contextmanager
+def leased_target(
+    size: tuple[int, int], colors: Sequence[tuple[str, str]], depth: bool, name: str
+) -> Iterator[RenderTarget]:
+    """``with leased_target(...) as target:`` — a lease given back on leaving the block."""
+    target = lease_target(size, colors, depth, name)
+    try:
+        yield target
+    finally:
+        return_target(target)

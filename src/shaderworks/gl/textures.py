@@ -11,6 +11,7 @@ import numpy as np
 
 from shaderworks.errors import InputError
 from shaderworks.gl.context import get_context
+from shaderworks.gl.session import session
 from shaderworks.io.images import load_texture_image
 
 FILTERS = {
@@ -149,19 +150,24 @@ def cube_faces_from_equirect(panorama: np.ndarray, size: int | None = None) -> l
     return faces
 
 
-_FILE_CACHE: dict[tuple[str, float, str, str], moderngl.Texture] = {}
-
-
 def texture_from_file(
     path: str | os.PathLike[str], *, filter: str = "linear", wrap: str = "repeat"
 ) -> moderngl.Texture:
-    """A 2D texture from an image or ``.npy`` file, cached until the file changes."""
+    """A 2D texture from an image or ``.npy`` file, cached until the file changes.
+
+    The session's ``textures`` cache keys it by resolved path and sampling options; a
+    changed modification time or size loads the file again and replaces the old version.
+    """
     file = Path(path)
     if not file.is_file():
         raise InputError(f"texture file not found: {file}")
-    key = (str(file.resolve()), file.stat().st_mtime, filter, wrap)
-    texture = _FILE_CACHE.get(key)
-    if texture is None:
-        texture = texture_2d(load_texture_image(file), filter=filter, wrap=wrap, place=str(file))
-        _FILE_CACHE[key] = texture
+    info = file.stat()
+    key = ("file", str(file.resolve()), filter, wrap)
+    cache = session().textures
+    hit = cache.get(key)
+    if hit is not None and hit[0] == (info.st_mtime_ns, info.st_size):
+        return hit[1]
+    texture = texture_2d(load_texture_image(file), filter=filter, wrap=wrap, place=str(file))
+    nbytes = texture.width * texture.height * texture.components * int(texture.dtype[1])
+    cache.put(key, ((info.st_mtime_ns, info.st_size), texture), nbytes)
     return texture

@@ -13,16 +13,18 @@ that the read-back bytes are already in the caller's row-major order.
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
+from contextlib import AbstractContextManager
 
 import numpy as np
 
 from shaderworks.errors import InputError
 from shaderworks.gl.draw import PassState, draw
 from shaderworks.gl.program import build_program, request_from
-from shaderworks.gl.targets import MAX_SIZE, RenderTarget, cached_target
+from shaderworks.gl.targets import MAX_SIZE, RenderTarget, leased_target
 from shaderworks.gl.textures import data_texture
 from shaderworks.glsl.source import ShaderSource
 from shaderworks.noise.glsl_call import GLSLCall
+from shaderworks.scene.mesh import load_mesh
 
 _VEC = {1: "float", 2: "vec2", 3: "vec3", 4: "vec4"}
 _SWIZZLE = {1: ".x", 2: ".xy", 3: ".xyz", 4: ""}
@@ -124,9 +126,9 @@ def _program(fragment: str, defines: Mapping[str, object] | None):  # noqa: ANN2
     return build_program(request)
 
 
-def _target(size: tuple[int, int], channels: int) -> RenderTarget:
-    """A reused float target (the GL layer releases the least recently used ones)."""
-    return cached_target(size, (("result", _FORMATS[channels]),), False, "noise")
+def _target(size: tuple[int, int], channels: int) -> AbstractContextManager[RenderTarget]:
+    """A float target leased from the GL session for one evaluation (then reused)."""
+    return leased_target(size, (("result", _FORMATS[channels]),), False, "noise")
 
 
 def _run(
@@ -138,27 +140,25 @@ def _run(
     textures: Mapping[str, object] | None = None,
 ) -> np.ndarray:
     """Draw one fullscreen pass and read the target back as float32 (rows, texels*channels)."""
-    from shaderworks.api import load_mesh
-
     compiled = _program(fragment, defines)
     # our own sw_* uniforms may be optimised away (an expression that ignores p.y): skip them
     uniforms = {
         k: v for k, v in uniforms.items() if not k.startswith("sw_") or k in compiled.uniforms
     }
-    target = _target(size, channels)
-    draw(
-        compiled,
-        load_mesh("quad"),
-        "triangles",
-        target,
-        _STATE,
-        matrices=None,
-        uniforms=dict(uniforms),
-        textures=dict(textures or {}),  # type: ignore[arg-type]
-        place="uniforms",
-    )
-    width, height = size
-    data = target.framebuffer.read(components=channels, dtype="f4")
+    with _target(size, channels) as target:
+        draw(
+            compiled,
+            load_mesh("quad"),
+            "triangles",
+            target,
+            _STATE,
+            matrices=None,
+            uniforms=dict(uniforms),
+            textures=dict(textures or {}),  # type: ignore[arg-type]
+            place="uniforms",
+        )
+        width, height = size
+        data = target.framebuffer.read(components=channels, dtype="f4")
     return np.frombuffer(data, dtype=np.float32).reshape(height, width * channels)
 
 

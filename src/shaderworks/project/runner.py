@@ -23,6 +23,7 @@ origin), with 90-degree square frusta from ``CubeNear`` to ``CubeFar`` (default 
 
 from __future__ import annotations
 
+import functools
 import os
 from collections.abc import Mapping
 from dataclasses import replace
@@ -91,13 +92,12 @@ def cube_face_view_projections(
     return out
 
 
+@functools.lru_cache(maxsize=8)  # one immutable mesh per count: uploaded once, not per render
 def _attributeless_mesh(count: int) -> Mesh:
     """``mesh = "none"``: ``count`` vertices for shaders that use gl_VertexID only."""
     positions = np.zeros((count, 3), dtype=np.float32)
     indices = np.zeros((0, 3), dtype=np.uint32)
-    mesh = Mesh.from_arrays(positions, indices, name="none")
-    mesh.sequential = True
-    return mesh
+    return Mesh.from_arrays(positions, indices, name="none").replace(sequential=True)
 
 
 class ProjectRunner:

@@ -18,7 +18,10 @@ Conventions shared by every built-in mesh:
 
 from __future__ import annotations
 
+import dataclasses
 import os
+import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -35,11 +38,22 @@ if TYPE_CHECKING:
 
 #: File extensions :func:`load_mesh` reads (through trimesh).
 
+_ARRAY_FIELDS = ("positions", "normals", "uvs", "indices", "tangents", "colors")
+
+
+def _frozen_copy(array: np.ndarray) -> np.ndarray:
+    """A read-only array that nobody else can write through (copied unless already so)."""
+    if array.flags.writeable or not array.flags.owndata:
+        array = array.copy()
+    array.flags.writeable = False
+    return array
+
+
 # Positions closer than this fraction of the mesh extent count as the same point when welding.
 _WELD_TOLERANCE = 1e-6
 
 
-@dataclass(eq=False)
+@dataclass(eq=False, frozen=True)
 class Mesh:
     """An indexed triangle mesh with per-vertex attributes, ready for a vertex buffer.
 
@@ -47,6 +61,10 @@ class Mesh:
     construction; normals are renormalised (zero or non-finite ones are recomputed from
     the faces) and tangents are computed from the UVs when not given. ``eq=False``: two
     meshes compare by identity, since element-wise array equality is not a truth value.
+
+    A mesh is immutable: its fields cannot be reassigned and its arrays are read-only
+    (its own copies), so a mesh can be shared (``load_mesh`` hands out one object per
+    name) and its GPU copy never goes stale. :meth:`replace` makes a changed copy.
     """
 
     positions: np.ndarray  # (N, 3) float32
@@ -62,7 +80,7 @@ class Mesh:
 
     def __post_init__(self) -> None:
         place = f"mesh {self.name!r}"
-        self.positions = _vertex_array(self.positions, 3, "positions", place)
+        object.__setattr__(self, "positions", _vertex_array(self.positions, 3, "positions", place))
         n = len(self.positions)
         if not np.isfinite(self.positions).all():
             raise MeshError("positions contain NaN or infinity", place=place)
@@ -83,18 +101,49 @@ class Mesh:
                 f"indices reach {int(indices.max())} but there are only {n} vertices",
                 place=place,
             )
-        self.indices = np.ascontiguousarray(indices, dtype=np.uint32)
-        self.normals = _vertex_array(self.normals, 3, "normals", place, count=n)
-        self.normals = _repair_normals(self.positions, self.indices, self.normals)
-        self.uvs = _vertex_array(self.uvs, 2, "uvs", place, count=n)
+        object.__setattr__(self, "indices", np.ascontiguousarray(indices, dtype=np.uint32))
+        object.__setattr__(
+            self, "normals", _vertex_array(self.normals, 3, "normals", place, count=n)
+        )
+        object.__setattr__(
+            self, "normals", _repair_normals(self.positions, self.indices, self.normals)
+        )
+        object.__setattr__(self, "uvs", _vertex_array(self.uvs, 2, "uvs", place, count=n))
         if not np.isfinite(self.uvs).all():
             raise MeshError("uvs contain NaN or infinity", place=place)
         if self.colors is not None:
-            self.colors = _vertex_array(self.colors, 4, "colors", place, count=n)
+            object.__setattr__(
+                self, "colors", _vertex_array(self.colors, 4, "colors", place, count=n)
+            )
         if self.tangents is None:
-            self.tangents = compute_tangents(self.positions, self.normals, self.uvs, self.indices)
+            object.__setattr__(
+                self,
+                "tangents",
+                compute_tangents(self.positions, self.normals, self.uvs, self.indices),
+            )
         else:
-            self.tangents = _vertex_array(self.tangents, 4, "tangents", place, count=n)
+            object.__setattr__(
+                self, "tangents", _vertex_array(self.tangents, 4, "tangents", place, count=n)
+            )
+        for array_name in _ARRAY_FIELDS:
+            array = getattr(self, array_name)
+            if array is not None:
+                object.__setattr__(self, array_name, _frozen_copy(array))
+
+    def replace(self, **changes: Any) -> Mesh:
+        """A new mesh with some fields changed (``mesh.replace(positions=2 * mesh.positions)``).
+
+        Tangents are recomputed when positions, normals, UVs or indices change and no
+        tangents are given.
+        """
+        if "tangents" not in changes and changes.keys() & {
+            "positions",
+            "normals",
+            "uvs",
+            "indices",
+        }:
+            changes["tangents"] = None
+        return dataclasses.replace(self, **changes)
 
     # -- construction --------------------------------------------------------------------
 
@@ -385,8 +434,17 @@ def compute_tangents(
 # -- loading ---------------------------------------------------------------------------------
 
 
-def load_mesh(spec: str | os.PathLike[str], **options: Any) -> Mesh:
+_LOADED: OrderedDict[tuple[object, ...], Mesh] = OrderedDict()
+_LOADED_LOCK = threading.Lock()
+_LOADED_MAX = 32
+
+
+def load_mesh(spec: str | os.PathLike[str] | Mesh, **options: Any) -> Mesh:
     """Load a built-in mesh by name (``"sphere"``, ``segments=16``) or a mesh file.
+
+    A :class:`Mesh` is returned as it is. Loaded meshes are immutable and cached (the 32
+    most recently used; files by path, modification time and size), so repeated renders
+    share one object and upload it once, and an edited file is read again.
 
     A bare name (a ``str`` from :data:`BUILTIN_MESHES`) wins over a file of the same name
     in the working directory (write ``./sphere`` for the file); a ``Path`` is always a file.
@@ -398,6 +456,40 @@ def load_mesh(spec: str | os.PathLike[str], **options: Any) -> Mesh:
         MeshError: unknown built-in name or option, missing, unreadable or empty file.
         InputError: a built-in option with an impossible value.
     """
+    if isinstance(spec, Mesh):
+        return spec
+    key = _load_key(spec, options)
+    with _LOADED_LOCK:
+        mesh = _LOADED.get(key)
+        if mesh is not None:
+            _LOADED.move_to_end(key)
+            return mesh
+    mesh = _load_uncached(spec, **options)
+    with _LOADED_LOCK:
+        _LOADED[key] = mesh
+        while len(_LOADED) > _LOADED_MAX:
+            _LOADED.popitem(last=False)
+    return mesh
+
+
+def _load_key(spec: str | os.PathLike[str], options: dict[str, Any]) -> tuple[object, ...]:
+    """Everything that decides what :func:`load_mesh` returns."""
+    try:
+        frozen_options: object = tuple(sorted(options.items()))
+        hash(frozen_options)
+    except TypeError:  # unhashable option values: never cached under the same key twice
+        frozen_options = object()
+    if isinstance(spec, str) and spec.strip().lower() in BUILTIN_MESHES:
+        return ("builtin", spec.strip().lower(), frozen_options)
+    path = Path(spec)
+    try:
+        info = path.stat()
+        return ("file", str(path.resolve()), info.st_mtime_ns, info.st_size, frozen_options)
+    except OSError:
+        return ("missing", os.fspath(spec), frozen_options)
+
+
+def _load_uncached(spec: str | os.PathLike[str], **options: Any) -> Mesh:
     from . import shapes
 
     if isinstance(spec, str) and spec.strip().lower() in BUILTIN_MESHES:

@@ -182,9 +182,7 @@ def plane(subdivisions: int = 32) -> Mesh:
 
 def quad() -> Mesh:
     """Fullscreen quad: two triangles covering [-1, 1]² (4 vertices), normal +z."""
-    mesh = plane(subdivisions=1)
-    mesh.name = "quad"
-    return mesh
+    return plane(subdivisions=1).replace(name="quad")
 
 
 def cube(size: float = 2.0) -> Mesh:
