@@ -10,13 +10,26 @@ from __future__ import annotations
 
 import os
 import re
-from collections.abc import Mapping
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
 from typing import Literal
 
 from shaderworks.errors import GLSLError, InputError
+from shaderworks.glsl.preprocessor import (
+    Conditions,
+    Macro,
+    analyze,
+    define_macro,
+    extension_names,
+    make_test,
+    neutralise_includes,
+    object_macro,
+    predefined_macros,
+    version_of,
+)
+from shaderworks.glsl.tokens import COMMENT, Directive, Scanned, scan
 
 Stage = Literal["vertex", "geometry", "fragment"]
 STAGES: tuple[Stage, ...] = ("vertex", "geometry", "fragment")
@@ -26,8 +39,6 @@ STAGE_DEFINES: dict[Stage, str] = {
     "fragment": "FRAGMENT_SHADER",
 }
 
-_INCLUDE = re.compile(r'^\s*#\s*include\s+(?:"([^"]+)"|<([^>]+)>)\s*(?://.*)?$')
-_VERSION = re.compile(r"^\s*#\s*version\s+(\d+)\s*(\w+)?")
 _LIBRARY_PREFIX = "shaderworks/"
 
 LineOrigin = tuple[str, int] | None
@@ -121,11 +132,21 @@ class Preprocessed:
         return None
 
 
-def stages_in(text: str) -> set[Stage]:
-    """Stages that a multi-stage file provides behind ``#ifdef VERTEX_SHADER`` and friends."""
+def stages_in(
+    text: str, *, defines: Mapping[str, object] | None = None, name: str = "<shader>"
+) -> set[Stage]:
+    """Stages that a multi-stage file provides behind ``#ifdef VERTEX_SHADER`` and friends.
+
+    A stage is provided when, with its macro defined (and the other stage macros not), a
+    condition that names the macro is evaluated in active code and holds: ``#ifdef
+    VERTEX_SHADER``, ``#if defined(FRAGMENT_SHADER) || X``, ``#elif defined(...)``. Comments,
+    inactive blocks (``#if 0``) and conditions that fail (``#ifndef FRAGMENT_SHADER`` for the
+    fragment stage) provide nothing. Includes are not followed.
+    """
     found: set[Stage] = set()
     for stage, define in STAGE_DEFINES.items():
-        if re.search(rf"#\s*(?:ifdef|if\s+defined\s*\(?)\s*{define}\b", text):
+        analysis = analyze(text, defines={**(defines or {}), define: ""}, name=name)
+        if define in analysis.taken:
             found.add(stage)
     return found
 
@@ -134,14 +155,56 @@ def _within(path: Path, roots: list[Path]) -> bool:
     return any(path == root or root in path.parents for root in roots)
 
 
+#: How deep ``#include`` may nest (a chain of files each including the next).
+MAX_INCLUDE_DEPTH = 64
+
+_INCLUDE_TARGET = re.compile(r'\s*(?:"([^"\n]+)"|<([^>\n]+)>)\s*;?\s*')
+_COMMENT_INCLUDE = re.compile(r"#(\s*)include")
+# An #include skipped in inactive code: harmless where the driver agrees that the block is
+# inactive, a clear message where it does not (a macro we could not know).
+_SKIPPED_INCLUDE = (
+    "#error include of {target} skipped: shaderworks evaluated this block as inactive "
+    "(declare the macro with -D or #define)"
+)
+
+
+@dataclass
+class _Frame:
+    """One file being expanded: where its reading stands and the edits to its lines."""
+
+    name: str
+    path: Path | None
+    scanned: Scanned
+    total: int  # lines it contributes (a final newline adds none)
+    conditions: Conditions = field(default_factory=Conditions)
+    index: int = 0  # next item of scanned.items
+    emitted: int = 0  # lines already written out
+    edits: list[tuple[int, int, str]] = field(default_factory=list)
+
+
+def _line_count(text: str) -> int:
+    if not text:
+        return 0
+    return text.count("\n") + (0 if text.endswith("\n") else 1)
+
+
 class _Expander:
-    def __init__(self, project_root: Path | None, main: ShaderSource) -> None:
+    """Splices includes into one text, file by file with an explicit stack (no recursion),
+    evaluating conditionals with one macro table shared by all files in reading order."""
+
+    def __init__(
+        self,
+        project_root: Path | None,
+        main: ShaderSource,
+        macros: dict[str, Macro],
+    ) -> None:
         self.library = library_root().resolve()
         self.project_root = (project_root or main.folder).resolve()
         self.seen: set[Path] = set()
         self.files: list[str] = [main.name]
         self.lines: list[str] = []
         self.origins: list[LineOrigin] = []
+        self.macros = macros
 
     def resolve(self, target: str, angle: bool, including: Path | None, place: str) -> Path:
         candidates: list[Path] = []
@@ -170,44 +233,138 @@ class _Expander:
             hint=f"looked in: {looked}; built-in files are included as <shaderworks/...>",
         )
 
-    def expand(self, text: str, name: str, path: Path | None, stack: list[Path]) -> None:
-        for number, line in enumerate(text.splitlines(), start=1):
-            match = _INCLUDE.match(line)
-            place = f"{name}:{number}"
-            if match is None:
-                if stack and _VERSION.match(line):
-                    # An included file's own #version would be illegal mid-source.
-                    self.lines.append("")
-                else:
-                    self.lines.append(line)
-                self.origins.append((name, number))
+    def frame(self, text: str, name: str, path: Path | None) -> _Frame:
+        text = text.replace("\r\n", "\n").replace("\r", "\n")
+        scanned = scan(text)
+        for extension in extension_names(scanned):
+            self.macros.setdefault(extension, object_macro(1))
+        frame = _Frame(name, path, scanned, _line_count(text))
+        # A `#include` in a comment is never resolved, and must not reach moderngl's own
+        # include step either: break the word, keep the comment.
+        for start, end in scanned.comments:
+            for m in _COMMENT_INCLUDE.finditer(text, start, end):
+                frame.edits.append((m.end(1), m.end(1), "_"))
+        return frame
+
+    def emit(self, frame: _Frame, upto: int) -> None:
+        """Write out ``frame``'s lines before 0-based line ``upto``, edits applied."""
+        upto = min(upto, frame.total)
+        if upto <= frame.emitted:
+            return
+        starts = frame.scanned.line_starts
+        text = frame.scanned.text
+        begin = starts[frame.emitted]
+        stop = starts[upto] - 1 if upto < len(starts) else len(text)
+        if upto == frame.total and text.endswith("\n"):
+            stop = len(text) - 1
+        now = sorted(e for e in frame.edits if e[0] < stop + 1)
+        frame.edits = [e for e in frame.edits if e[0] >= stop + 1]
+        pieces = []
+        at = begin
+        for start, end, replacement in now:
+            pieces += [text[at:start], replacement]
+            at = end
+        pieces.append(text[at:stop])
+        lines = "".join(pieces).split("\n")
+        self.lines += lines
+        self.origins += [(frame.name, n + 1) for n in range(frame.emitted, upto)]
+        frame.emitted = upto
+
+    def expand(self, main: ShaderSource) -> None:
+        frames = [self.frame(main.text, main.name, main.path)]
+
+        def place_of(directive: Directive) -> str:
+            return f"{frames[-1].name}:{directive.line + 1}"
+
+        test = make_test(self.macros, place_of)
+        while frames:
+            frame = frames[-1]
+            items = frame.scanned.items
+            if frame.index >= len(items):
+                if frame.conditions.stack:
+                    raise GLSLError(
+                        "#if without #endif",
+                        place=f"{frame.name}:{frame.conditions.stack[-1].line + 1}",
+                        hint="close every #if/#ifdef/#ifndef with #endif in the same file",
+                    )
+                self.emit(frame, frame.total)
+                frames.pop()
                 continue
-            target = match.group(1) or match.group(2)
-            resolved = self.resolve(target, match.group(2) is not None, path, place)
-            if resolved in stack or resolved == path:
-                chain = " -> ".join(str(p.name) for p in [*stack, resolved])
-                raise GLSLError(
-                    f"circular #include of {target!r} ({chain})",
-                    place=place,
-                    hint="remove one of the includes; each file is included once anyway",
-                )
-            # Include each file once: the lines stay (blank) so numbering is unchanged.
-            self.lines.append("")
-            self.origins.append((name, number))
-            if resolved in self.seen:
+            item = items[frame.index]
+            frame.index += 1
+            if isinstance(item, int):
                 continue
-            self.seen.add(resolved)
-            display = self.display_name(resolved)
-            self.files.append(display)
-            try:
-                included = resolved.read_text(encoding="utf-8")
-            except UnicodeDecodeError as exc:
-                raise GLSLError(
-                    f"included file {display} is not UTF-8 text ({exc.reason} at byte {exc.start})",
-                    place=place,
-                    hint="save the file as UTF-8",
-                ) from None
-            self.expand(included, display, resolved, [*stack, resolved] if path else [resolved])
+            directive = item
+            place = place_of(directive)
+            if directive.is_conditional:
+                frame.conditions.handle(directive, test, place)
+                continue
+            if not frame.conditions.active:
+                if directive.name == "include":
+                    target = re.sub(r"[^\w./<>-]", "", self.rest(frame, directive)) or "a file"
+                    skipped = _SKIPPED_INCLUDE.format(target=target)
+                    frame.edits.append((directive.start, directive.end, skipped))
+                continue
+            if directive.name in ("define", "undef"):
+                define_macro(directive, self.macros, place)
+            elif directive.name == "version" and len(frames) > 1:
+                # An included file's own #version would be illegal mid-source.
+                frame.edits.append((directive.start, directive.end, ""))
+            elif directive.name == "include":
+                self.include(frames, directive, place)
+
+    @staticmethod
+    def rest(frame: _Frame, directive: Directive) -> str:
+        """The directive's text after its name, comments blanked."""
+        text = frame.scanned.text[directive.name_start : directive.end]
+        body = text[len(directive.name) :]
+        return re.sub(COMMENT, " ", body, flags=re.S)
+
+    def include(self, frames: list[_Frame], directive: Directive, place: str) -> None:
+        frame = frames[-1]
+        match = _INCLUDE_TARGET.fullmatch(self.rest(frame, directive))
+        if match is None:
+            raise GLSLError(
+                "malformed #include",
+                place=place,
+                hint='write #include "file.glsl" or #include <shaderworks/folder/file.glsl>',
+            )
+        target = match.group(1) or match.group(2)
+        resolved = self.resolve(target, match.group(2) is not None, frame.path, place)
+        chain = [f.path for f in frames if f.path is not None]
+        if resolved in chain:
+            names = " -> ".join(p.name for p in [*chain[chain.index(resolved) :], resolved])
+            raise GLSLError(
+                f"circular #include of {target!r} ({names})",
+                place=place,
+                hint="remove one of the includes; each file is included once anyway",
+            )
+        # The directive's line stays (blank) so numbering is unchanged.
+        frame.edits.append((directive.start, directive.end, ""))
+        if resolved in self.seen:
+            return  # each file once
+        display = self.display_name(resolved)
+        if len(frames) >= MAX_INCLUDE_DEPTH:
+            names = [f.name for f in frames] + [display]
+            shown = names if len(names) <= 8 else [*names[:3], "...", *names[-3:]]
+            raise GLSLError(
+                f"#include nests deeper than {MAX_INCLUDE_DEPTH} files "
+                f"({len(names)} files: {' -> '.join(shown)})",
+                place=place,
+                hint="include the shared files from one place instead of chaining them",
+            )
+        self.seen.add(resolved)
+        self.files.append(display)
+        try:
+            included = resolved.read_text(encoding="utf-8")
+        except UnicodeDecodeError as exc:
+            raise GLSLError(
+                f"included file {display} is not UTF-8 text ({exc.reason} at byte {exc.start})",
+                place=place,
+                hint="save the file as UTF-8",
+            ) from None
+        self.emit(frame, directive.end_line + 1)
+        frames.append(self.frame(included, display, resolved))
 
     def display_name(self, path: Path) -> str:
         if _within(path, [self.library]):
@@ -245,37 +402,43 @@ def preprocess(
     stage: Stage | None = None,
     defines: Mapping[str, object] | None = None,
     project_root: Path | None = None,
+    extensions: Iterable[str] = (),
 ) -> Preprocessed:
-    """Resolve includes, inject the stage define and ``-D`` defines after ``#version``."""
-    expander = _Expander(project_root, source)
-    if source.path is not None:
-        expander.seen.add(source.path)
-    expander.expand(source.text, source.name, source.path, [])
-    lines, origins = expander.lines, expander.origins
+    """Resolve the includes of active code; inject the stage define and ``-D`` defines.
 
-    version: int | None = None
-    profile: str | None = None
-    insert_at = 0
-    for index, line in enumerate(lines):
-        stripped = line.strip()
-        if not stripped or stripped.startswith("//"):
-            continue
-        match = _VERSION.match(line)
-        if match:
-            version = int(match.group(1))
-            profile = match.group(2)
-            insert_at = index + 1
-        break
+    Conditionals are evaluated (see :mod:`shaderworks.glsl.preprocessor`) but kept in the
+    text: the driver evaluates them again, the same way. ``extensions`` names extensions the
+    driver supports (their macros are defined). The injected lines go after ``#version`` and
+    the header's ``#extension`` lines. No ``#include`` is left in the text, not even in a
+    comment or an inactive block, for moderngl would try to resolve it.
+    """
     injected = []
     if stage is not None:
         injected.append(f"#define {STAGE_DEFINES[stage]}")
     injected += _define_lines(defines or {})
+    known: dict[str, object] = dict(defines or {})
+    if stage is not None:
+        known[STAGE_DEFINES[stage]] = ""
+
+    head = scan(source.text.replace("\r\n", "\n").replace("\r", "\n"))
+    version, profile, _ = version_of(head)
+    macros = predefined_macros(version, profile, extensions)
+    macros.update((key, object_macro(value)) for key, value in known.items())
+    expander = _Expander(project_root, source, macros)
+    if source.path is not None:
+        expander.seen.add(source.path)
+    expander.expand(source)
+    lines, origins = expander.lines, expander.origins
+
+    flat = "\n".join(lines)
+    analysis = analyze(flat, defines=known, extensions=extensions, avoid=set(known))
+    insert_at = analysis.insert_after + 1
     lines = lines[:insert_at] + injected + lines[insert_at:]
     origins = origins[:insert_at] + [None] * len(injected) + origins[insert_at:]
     return Preprocessed(
-        text="\n".join(lines) + "\n",
+        text=neutralise_includes("\n".join(lines) + "\n"),
         line_map=origins,
-        version=version,
-        profile=profile,
+        version=analysis.version,
+        profile=analysis.profile,
         files=expander.files,
     )
