@@ -26,6 +26,7 @@ __all__ = [
     "render_project",
 ]
 
+from shaderworks import hooks as _hooks
 from shaderworks.errors import GLSLError, ShaderworksError
 
 if TYPE_CHECKING:
@@ -56,3 +57,15 @@ def __getattr__(name: str) -> Any:
     import importlib
 
     return getattr(importlib.import_module(module), name)
+
+
+def _mesh_png(mesh: Mesh) -> bytes:
+    """Jupyter's picture of a :class:`Mesh`: a shaded preview rendered through the pipeline."""
+    from shaderworks.preview import preview_png  # the renderer loads on the first picture only
+
+    return preview_png(mesh)
+
+
+# The scene layer cannot reach the renderer (layers point one way), so the API layer lends
+# Mesh its preview here; every import of a shaderworks module runs this file first.
+_hooks.mesh_png = _mesh_png

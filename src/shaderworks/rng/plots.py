@@ -4,7 +4,7 @@
   sub-square. For the large LCGs the zoom shows every point of the full period that falls
   in the sub-square, so MINSTD's lines (1/nu_2 = 6e-5 apart) appear.
 * :func:`render_cloud`: the triples (x_i, x_{i+1}, x_{i+2}) as a point cloud rendered
-  through our own pipeline (``shaderworks.render``, ``primitive="points"``).
+  through our own pipeline (the GL layer's programs and draws, ``"points"``).
 * :func:`edge_on_camera`: the camera that looks along the planes of a dual vector (9, -6, 1
   for RANDU), so the planes are seen edge-on as parallel lines.
 * :func:`turntable_gif`: the cloud spinning about an axis perpendicular to the plane
@@ -18,10 +18,15 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
 from shaderworks.rng.generators import LCG, RANDU, CounterHash, Generator, SinHash
+
+if TYPE_CHECKING:
+    from shaderworks.scene.camera import Camera
+    from shaderworks.scene.mesh import Mesh
 
 CENTER = (0.5, 0.5, 0.5)
 
@@ -252,6 +257,53 @@ def edge_on_camera(normal: Sequence[float]):  # noqa: ANN201
 OBLIQUE = (1.0, 0.75, 1.6)
 
 
+class _CloudPass:
+    """A point cloud drawn through the GL layer: one program and one target, many frames.
+
+    This layer sits beside ``noise/`` under the API: it compiles and draws with
+    ``shaderworks.gl`` directly, never through ``shaderworks.api``.
+    """
+
+    def __init__(
+        self, mesh: Mesh, size: tuple[int, int], point_size: float, color_format: str = "rgba32f"
+    ) -> None:
+        from shaderworks.gl.draw import PassState
+        from shaderworks.gl.program import build_program, request_from
+        from shaderworks.gl.targets import RenderTarget
+        from shaderworks.glsl.source import ShaderSource
+
+        request = request_from(
+            vertex=ShaderSource(text=POINT_VERTEX, name="<point cloud vertex>"),
+            fragment=ShaderSource(text=POINT_FRAGMENT, name="<point cloud fragment>"),
+            input_primitive="points",
+        )
+        self.program = build_program(request)
+        self.mesh = mesh
+        self.size = size
+        self.uniforms = {"PointSize": float(point_size)}
+        self.state = PassState(clear=BACKGROUND)
+        self.target = RenderTarget(size, (("color", color_format),), depth=True, name="cloud")
+
+    def draw(self, camera: Camera) -> None:
+        from shaderworks.gl.draw import draw
+        from shaderworks.scene.frame import FrameMatrices, FrameState
+
+        matrices = FrameMatrices(FrameState(size=self.size, camera=camera))
+        draw(
+            self.program,
+            self.mesh,
+            "points",
+            self.target,
+            self.state,
+            matrices=matrices,
+            uniforms=self.uniforms,
+            place="uniforms",
+        )
+
+    def release(self) -> None:
+        self.target.release()
+
+
 def render_cloud(
     points: np.ndarray,
     camera=None,  # noqa: ANN001
@@ -261,18 +313,14 @@ def render_cloud(
     edges: bool = True,
 ) -> np.ndarray:
     """Render (N, 3) points in the unit cube; float32 (H, W, 4). Default: an oblique view."""
-    import shaderworks as sw
+    from shaderworks.image import as_image
 
-    return sw.render(
-        vertex=POINT_VERTEX,
-        fragment=POINT_FRAGMENT,
-        mesh=cloud_mesh(points, edges=edges),
-        primitive="points",
-        camera=camera or view_camera(OBLIQUE),
-        size=size,
-        uniforms={"PointSize": float(point_size)},
-        clear=BACKGROUND,
-    )
+    cloud = _CloudPass(cloud_mesh(points, edges=edges), size, point_size)
+    try:
+        cloud.draw(camera or view_camera(OBLIQUE))
+        return as_image(cloud.target.read())
+    finally:
+        cloud.release()
 
 
 def turntable_gif(
@@ -291,7 +339,6 @@ def turntable_gif(
     along the normal, so the planes appear edge-on at a quarter and three quarters of the
     turn. Without one the cloud turns about the y axis. Renders reuse one program.
     """
-    from shaderworks.api import Renderer, make_draw
     from shaderworks.io.writers import FrameWriter
 
     if normal is not None:
@@ -302,21 +349,15 @@ def turntable_gif(
     else:
         axis = np.array([0.0, 1.0, 0.0])
         start = view_camera(OBLIQUE)
-    spec = make_draw(
-        POINT_VERTEX,
-        POINT_FRAGMENT,
-        mesh=cloud_mesh(points),
-        primitive="points",
-        camera=start,
-        size=size,
-        uniforms={"PointSize": float(point_size)},
-        clear=BACKGROUND,
-    )
-    renderer = Renderer(spec, color_format="rgba8")
-    with FrameWriter(path, fps=fps, count=frames) as out:
-        for i in range(frames):
-            camera = start.orbit(360.0 * i / frames, axis=tuple(axis))
-            out.append(renderer.frame_uint8(camera=camera).astype(np.float32) / 255.0)
+    # an 8-bit target: the GIF is 8-bit anyway, and it reads back faster
+    cloud = _CloudPass(cloud_mesh(points), size, point_size, color_format="rgba8")
+    try:
+        with FrameWriter(path, fps=fps, count=frames) as out:
+            for i in range(frames):
+                cloud.draw(start.orbit(360.0 * i / frames, axis=tuple(axis)))
+                out.append(cloud.target.read_uint8().astype(np.float32) / 255.0)
+    finally:
+        cloud.release()
     return Path(path)
 
 

@@ -252,11 +252,15 @@ class Mesh:
             indices = indices[:, ::-1]
         return Mesh(pos, normals, self.uvs, indices, colors=self.colors, name=self.name)
 
-    def _repr_png_(self) -> bytes:
-        """A shaded preview in Jupyter; imported lazily, as this layer has no GL of its own."""
-        from shaderworks.preview import preview_png
+    def _repr_png_(self) -> bytes | None:
+        """A shaded preview in Jupyter, drawn by :data:`shaderworks.hooks.mesh_png`.
 
-        return preview_png(self)
+        This layer has no GL of its own and imports nothing above it: the API layer installs
+        the hook (``None``, when it has not, gives no picture and Jupyter shows the repr).
+        """
+        from shaderworks import hooks  # a leaf module with no imports: free at any layer
+
+        return None if hooks.mesh_png is None else hooks.mesh_png(self)
 
     def to_trimesh(self) -> trimesh.Trimesh:
         """The same mesh as a :class:`trimesh.Trimesh` (not processed: vertices stay split)."""
