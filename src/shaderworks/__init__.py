@@ -24,6 +24,8 @@ __all__ = [
     "GLSLError",
     "load_project",
     "render_project",
+    "GLWorker",
+    "gl_session",
 ]
 
 from shaderworks import hooks as _hooks
@@ -31,6 +33,8 @@ from shaderworks.errors import GLSLError, ShaderworksError
 
 if TYPE_CHECKING:
     from shaderworks.api import capture, check, load_mesh, render
+    from shaderworks.gl import gl_session
+    from shaderworks.gl.worker import GLWorker
     from shaderworks.project.runner import load_project, render_project
     from shaderworks.scene.camera import Camera
     from shaderworks.scene.light import Light
@@ -46,6 +50,8 @@ _LAZY = {
     "Mesh": "shaderworks.scene.mesh",
     "load_project": "shaderworks.project.runner",
     "render_project": "shaderworks.project.runner",
+    "GLWorker": "shaderworks.gl.worker",
+    "gl_session": "shaderworks.gl",
 }
 
 

@@ -6,8 +6,10 @@ user's file and line (through includes, injected defines and the legacy conversi
 
 from __future__ import annotations
 
+import hashlib
 import os
 import re
+import time
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -136,19 +138,43 @@ def split_multistage(source: ShaderSource) -> dict[Stage, ShaderSource]:
     return {stage: source for stage in STAGES if stage in found}
 
 
-Dependency = tuple[str, int, int]  # (file, st_mtime_ns, st_size) of a file a program read
+# (file, st_mtime_ns, st_size, digest): a file a program read. The digest of the content is
+# kept only for files modified within the last seconds, whose timestamps may not yet tell
+# two quick edits apart (file systems stamp coarsely; git calls such entries "racy").
+Dependency = tuple[str, int, int, bytes | None]
+_RACY_NS = 3_000_000_000
+
+
+def _digest(path: str) -> bytes | None:
+    try:
+        with open(path, "rb") as file:
+            return hashlib.blake2b(file.read(), digest_size=16).digest()
+    except OSError:
+        return None
 
 
 def _stat(path: str) -> Dependency:
     try:
         info = os.stat(path)
     except OSError:
-        return (path, -1, -1)
-    return (path, info.st_mtime_ns, info.st_size)
+        return (path, -1, -1, None)
+    racy = time.time_ns() - info.st_mtime_ns < _RACY_NS
+    return (path, info.st_mtime_ns, info.st_size, _digest(path) if racy else None)
 
 
 def _unchanged(dependencies: Sequence[Dependency]) -> bool:
-    return all(_stat(dependency[0]) == dependency for dependency in dependencies)
+    for path, mtime, size, digest in dependencies:
+        try:
+            info = os.stat(path)
+        except OSError:
+            if mtime != -1:
+                return False
+            continue
+        if (info.st_mtime_ns, info.st_size) != (mtime, size):
+            return False
+        if digest is not None and _digest(path) != digest:
+            return False
+    return True
 
 
 def _program_key(stages: Mapping[Stage, StageSource], request: ProgramRequest) -> tuple:
