@@ -97,7 +97,9 @@ def test_a_users_arrays_are_copied_not_frozen() -> None:
 def test_a_replaced_mesh_renders_differently(gl) -> None:
     quad = sw.load_mesh("quad")
     small = quad.replace(positions=quad.positions * 0.5)
-    kwargs = dict(vertex=FLAT_VERT, fragment=WHITE_FRAG, size=(16, 16), camera="eye=0,0,3;target=0,0,0;fov=60")
+    kwargs = dict(
+        vertex=FLAT_VERT, fragment=WHITE_FRAG, size=(16, 16), camera="eye=0,0,3;target=0,0,0;fov=60"
+    )
     big_image = sw.render(mesh=quad, **kwargs)
     small_image = sw.render(mesh=small, **kwargs)
     assert small_image[..., 3].sum() < big_image[..., 3].sum()
