@@ -369,6 +369,28 @@ def cmd_new(args: argparse.Namespace) -> int:
     return 0
 
 
+def cmd_schema(args: argparse.Namespace) -> int:
+    import json
+
+    from shaderworks.project import json_schema
+
+    text = json.dumps(json_schema(), indent=2, ensure_ascii=False) + "\n"
+    if args.output is None:
+        sys.stdout.write(text)
+        return 0
+    from shaderworks.io.writers import atomic_path
+
+    output = Path(args.output)
+    if output.is_dir():
+        raise InputError(f"{output} is a folder", hint="give a file name, e.g. -o schema.json")
+    if not output.parent.is_dir():
+        raise InputError(f"no folder {output.parent}", place="-o")
+    with atomic_path(output) as tmp:
+        tmp.write_text(text, encoding="utf-8")
+    print(f"wrote {output}")
+    return 0
+
+
 def cmd_demo(args: argparse.Namespace) -> int:
     from shaderworks.gallery import examples_root, write_gallery
     from shaderworks.io.writers import write_image

@@ -10,6 +10,7 @@ import sys
 import warnings
 from collections.abc import Sequence
 
+from shaderworks import vocabulary
 from shaderworks.errors import InputError, ShaderworksError
 
 EXIT_USER_ERROR = 2
@@ -38,8 +39,8 @@ class _Parser(argparse.ArgumentParser):
 
 
 def parse_size(text: str) -> tuple[int, int]:
-    """``800x600`` (or a single number for a square), each side 1..16384."""
-    from shaderworks.gl.targets import MAX_SIZE
+    """``800x600`` (or a single number for a square), each side 1..MAX_SIZE (16384)."""
+    from shaderworks.vocabulary import MAX_SIZE
 
     parts = text.lower().replace("×", "x").split("x")
     size: tuple[int, int] | None = None
@@ -104,6 +105,13 @@ def parse_sets(items: Sequence[str]) -> dict[str, str]:
     return dict(parse_set_option(item) for item in items)
 
 
+def parse_primitive(text: str) -> str:
+    """A draw primitive, any case; unknown names get a did-you-mean (argparse has none)."""
+    from shaderworks.scene.primitives import check_primitive
+
+    return check_primitive(text, place="--primitive")
+
+
 def _add_shader_options(parser: argparse.ArgumentParser) -> None:
     group = parser.add_argument_group("shaders (a path or GLSL text each)")
     group.add_argument("--vertex", "-v", metavar="FILE", help="vertex shader")
@@ -121,14 +129,17 @@ def _add_shader_options(parser: argparse.ArgumentParser) -> None:
     group.add_argument(
         "--primitive",
         default="triangles",
-        help="draw primitive: points, lines, line_strip, triangles, triangle_strip, "
-        "lines_adjacency, triangles_adjacency (default triangles)",
+        type=parse_primitive,
+        choices=vocabulary.PRIMITIVES,
+        metavar="NAME",
+        help="draw primitive: " + ", ".join(vocabulary.PRIMITIVES) + " (default triangles)",
     )
     group.add_argument(
         "--output-primitive",
         metavar="TYPE",
         help="legacy geometry shaders (GL_EXT_geometry_shader4): output type "
-        "points, line_strip or triangle_strip (GL_GEOMETRY_OUTPUT_TYPE)",
+        + ", ".join(vocabulary.GEOMETRY_OUTPUTS)
+        + " (GL_GEOMETRY_OUTPUT_TYPE)",
     )
     group.add_argument(
         "--max-vertices",
@@ -142,9 +153,9 @@ def _add_shader_options(parser: argparse.ArgumentParser) -> None:
 def _add_render_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--mesh",
-        help="built-in mesh (plane, quad, cube, sphere, icosphere, torus, cylinder, vase, knot) "
-        "or a file (OBJ, PLY, STL, OFF, GLB, GLTF); default sphere, or quad for a fragment "
-        "shader alone",
+        help=f"built-in mesh ({', '.join(vocabulary.BUILTIN_MESHES)}) or a file "
+        f"({', '.join(s[1:].upper() for s in vocabulary.MESH_FORMATS)}); default sphere, or "
+        "quad for a fragment shader alone",
     )
     parser.add_argument(
         "--size", type=parse_size, default=None, help="WIDTHxHEIGHT (default 512x512)"
@@ -163,11 +174,11 @@ def _add_render_options(parser: argparse.ArgumentParser) -> None:
         help='"eye=X,Y,Z;target=X,Y,Z;up=X,Y,Z;fov=DEG" (default: frame the mesh from +z)',
     )
     parser.add_argument(
-        "--cull", choices=("none", "back", "front"), default="none", help="face culling"
+        "--cull", choices=vocabulary.CULL_MODES, default="none", help="face culling"
     )
     parser.add_argument(
         "--blend",
-        choices=("none", "alpha", "additive", "multiply"),
+        choices=vocabulary.BLEND_MODES,
         default="none",
         help="blending with what is already in the target",
     )
@@ -227,7 +238,7 @@ def build_parser() -> argparse.ArgumentParser:
     convert.add_argument("file", help="a legacy shader file")
     convert.add_argument(
         "--stage",
-        choices=("vertex", "geometry", "fragment"),
+        choices=vocabulary.STAGES,
         help="the stage (default: from the suffix .vert/.geom/.frag or the code)",
     )
     convert.add_argument(
@@ -344,6 +355,15 @@ def build_parser() -> argparse.ArgumentParser:
     gallery.add_argument(
         "--only", action="append", metavar="ID[,ID]", help="render only these examples"
     )
+
+    schema = sub.add_parser(
+        "schema",
+        help="print the JSON Schema of shaderworks.toml (for TOML editors: Taplo, Even Better "
+        "TOML)",
+        description="Print the JSON Schema of shaderworks.toml. Point your editor at the file, "
+        'e.g. "#:schema ./shaderworks.schema.json" as the first line of shaderworks.toml.',
+    )
+    schema.add_argument("-o", "--output", help="write it to this file (atomically) instead")
 
     demo = sub.add_parser(
         "demo", help="render the lecture's brick shader on a lit sphere, and the gallery"

@@ -1,5 +1,11 @@
-"""Project folders: the ``shaderworks.toml`` schema, loading, and the starter scaffold."""
+"""Project folders: the ``shaderworks.toml`` schema, loading, and the starter scaffold.
 
+:func:`load_project` reads and checks a project; :func:`json_schema` is the JSON Schema of
+its file for editors (``shaderworks schema`` prints it); :class:`ProjectFile` is the
+pydantic model of the file as written.
+"""
+
+from shaderworks.project.fileformat import ProjectFile, json_schema
 from shaderworks.project.scaffold import new_project
 from shaderworks.project.schema import (
     BLEND_MODES,
@@ -40,8 +46,10 @@ __all__ = [
     "OutputRef",
     "Pass",
     "Project",
+    "ProjectFile",
     "Target",
     "Texture",
+    "json_schema",
     "load_project",
     "new_project",
 ]

@@ -44,7 +44,8 @@ from pydantic import (
     model_validator,
 )
 from pydantic.fields import FieldInfo
-from pydantic_core import PydanticCustomError
+from pydantic.json_schema import GenerateJsonSchema, JsonSchemaValue
+from pydantic_core import PydanticCustomError, core_schema
 
 from shaderworks.errors import ProjectError, did_you_mean
 from shaderworks.vocabulary import (
@@ -1627,10 +1628,30 @@ def validate(data: Mapping[str, Any], file: Path) -> ProjectFile:
         raise project_error(exc, file) from None
 
 
+class _TomlJsonSchema(GenerateJsonSchema):
+    """TOML has no null: an optional key is one that may be left out, not ``X | null``."""
+
+    def nullable_schema(self, schema: core_schema.NullableSchema) -> JsonSchemaValue:
+        return self.generate_inner(schema["schema"])
+
+
+def _tidy(node: Any) -> Any:
+    """Drop ``default: null`` and close tables of named tables to names that match."""
+    if isinstance(node, list):
+        return [_tidy(item) for item in node]
+    if not isinstance(node, dict):
+        return node
+    out = {k: _tidy(v) for k, v in node.items() if not (k == "default" and v is None)}
+    if "patternProperties" in out and "additionalProperties" not in out:
+        out["additionalProperties"] = False
+    return out
+
+
 def json_schema() -> dict[str, Any]:
-    """The JSON Schema of ``shaderworks.toml`` (draft 2020-12), for editors and checkers."""
-    schema = ProjectFile.model_json_schema(mode="validation")
-    return {
-        "$schema": "https://json-schema.org/draft/2020-12/schema",
-        **schema,
-    }
+    """The JSON Schema of ``shaderworks.toml`` (draft 2020-12), for editors and checkers.
+
+    It describes the canonical spelling; the loader checks more than a schema can say
+    (files exist, passes read targets that earlier passes draw).
+    """
+    schema = ProjectFile.model_json_schema(mode="validation", schema_generator=_TomlJsonSchema)
+    return {"$schema": "https://json-schema.org/draft/2020-12/schema", **_tidy(schema)}
