@@ -1,4 +1,4 @@
-"""Find the uniforms, inputs and outputs a GLSL source declares (no GL context needed).
+"""Find the uniforms a GLSL source declares in active code (no GL context needed).
 
 The driver only reports *active* uniforms; this scanner also knows the declared-but-unused
 ones, so setting such a uniform is a warning, while setting one nobody declared is an error.
@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import re
 from dataclasses import dataclass
+
+from shaderworks.glsl.preprocessor import active_code
 
 _COMMENTS = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
 _UNIFORM = re.compile(
@@ -29,9 +31,12 @@ def strip_comments(text: str) -> str:
 
 
 def declared_uniforms(text: str) -> dict[str, UniformDeclaration]:
-    """Uniforms declared at global scope, by name (``uniform vec3 a, b[4];`` gives two)."""
+    """Uniforms declared at global scope, by name (``uniform vec3 a, b[4];`` gives two).
+
+    Comments and code in inactive ``#if`` blocks declare nothing.
+    """
     found: dict[str, UniformDeclaration] = {}
-    for match in _UNIFORM.finditer(strip_comments(text)):
+    for match in _UNIFORM.finditer(active_code(text)):
         glsl_type = match.group(1)
         for part in match.group(2).split(","):
             name_match = _NAME.match(part)

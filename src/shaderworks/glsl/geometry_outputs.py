@@ -9,7 +9,7 @@ from __future__ import annotations
 
 import re
 
-from shaderworks.glsl.declarations import strip_comments
+from shaderworks.glsl.preprocessor import active_code
 
 _OUT_BLOCK = re.compile(r"\bout\s+\w+\s*\{([^}]*)\}\s*\w*\s*(?:\[[^\]]*\])?\s*;")
 _OUT = re.compile(
@@ -25,8 +25,9 @@ _COMPONENTS.update({f"{p}vec{n}": n for p in ("", "i", "u", "b") for n in (2, 3,
 
 def geometry_output_components(text: str) -> int:
     """Output components per vertex: gl_Position (4), every user ``out`` (block members one
-    by one, arrays times their length) and the built-in outputs the shader assigns."""
-    code = strip_comments(text)
+    by one, arrays times their length) and the built-in outputs the shader assigns, in active
+    code only (not in comments or inactive ``#if`` blocks)."""
+    code = active_code(text)
     components = 4
     for block in _OUT_BLOCK.finditer(code):
         for kind, size in _MEMBER.findall(block[1]):

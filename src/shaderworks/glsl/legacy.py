@@ -21,6 +21,12 @@ core`` (or the version of the other stages):
 * Calls to ``noise1..noise4`` in any stage, legacy or not, are renamed ``sw_noise1..4``
   and our own simplex noise (``shaders/legacy/*.glsl``) is injected.
 
+Only active code is looked at or rewritten: comments, code in inactive ``#if`` blocks and
+the conditional directives themselves are hidden from every search (the conditions are
+evaluated as the driver will, see :mod:`shaderworks.glsl.preprocessor`). Raising the
+version keeps the branches the author meant: ``__VERSION__`` outside comments becomes the
+stage's original version number (``#if __VERSION__ >= 130`` reads ``#if 120 >= 130``).
+
 Lines kept from the input keep their order; injected lines go right after the
 ``#version``/``#extension`` lines, and :attr:`ConvertedStage.origin` maps every output
 line back to its input line so that driver error messages can be pointed at the source.
@@ -36,6 +42,7 @@ from importlib import resources
 from typing import Literal
 
 from shaderworks.errors import GLSLError, did_you_mean
+from shaderworks.glsl.preprocessor import analyze, mask
 from shaderworks.names import PRIMITIVE_CLASS
 
 Stage = Literal["vertex", "geometry", "fragment"]
@@ -176,8 +183,8 @@ _COMMENT_RE = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
 
 
 def _mask_comments(text: str) -> str:
-    """Blank out comments (same length, newlines kept) so that searches see only code."""
-    return _COMMENT_RE.sub(lambda m: re.sub(r"[^\n]", " ", m.group()), text)
+    """Blank out comments (same length, newlines kept)."""
+    return mask(text)
 
 
 def _matching_bracket(masked: str, open_at: int) -> int | None:
@@ -213,14 +220,19 @@ def _word(name: str) -> re.Pattern[str]:
 
 
 class _Editor:
-    """Rewrites code outside comments, keeping every newline where it was."""
+    """Rewrites active code (not comments, not the 0-based ``hidden`` lines), keeping every
+    newline where it was."""
 
-    def __init__(self, text: str) -> None:
+    def __init__(self, text: str, hidden: Iterable[int] = ()) -> None:
         self.text = text
+        self.hidden = list(hidden)
+
+    def masked(self) -> str:
+        return mask(self.text, self.hidden)
 
     def sub(self, pattern: re.Pattern[str], repl: str | Callable[[re.Match[str]], str]) -> int:
         """Replace the matches of ``pattern`` in code; return how many there were."""
-        masked = _mask_comments(self.text)
+        masked = self.masked()
         pieces: list[str] = []
         last = 0
         count = 0
@@ -239,23 +251,30 @@ class _Editor:
     ) -> None:
         """Replace ``name[index]`` by ``build(index)``; ``on_bare(line)`` if one is unindexed.
 
-        Innermost (rightmost) uses go first so that an index that itself uses ``name`` is
-        rewritten before it is copied into the outer replacement.
+        An index that itself uses ``name`` is rewritten before it is copied into the outer
+        replacement. One pass over the text.
         """
         pattern = _word(name)
-        while True:
-            masked = _mask_comments(self.text)
-            matches = list(pattern.finditer(masked))
-            if not matches:
-                return
-            m = matches[-1]
-            found = _bracket_after(masked, m.end())
-            if found is None:
-                on_bare(masked.count("\n", 0, m.start()) + 1)
-                return
-            open_at, close = found
-            index = self.text[open_at + 1 : close]
-            self.text = self.text[: m.start()] + build(index) + self.text[close + 1 :]
+        masked = self.masked()
+        text = self.text
+
+        def rewrite(begin: int, end: int) -> str:
+            pieces: list[str] = []
+            at = begin
+            for m in pattern.finditer(masked, begin, end):
+                if m.start() < at:
+                    continue
+                found = _bracket_after(masked, m.end())
+                if found is None or found[1] >= end:
+                    on_bare(masked.count("\n", 0, m.start()) + 1)
+                    continue
+                open_at, close = found
+                pieces += [text[at : m.start()], build(rewrite(open_at + 1, close))]
+                at = close + 1
+            pieces.append(text[at:end])
+            return "".join(pieces)
+
+        self.text = rewrite(0, len(text))
 
 
 _VERSION_RE = re.compile(r"^\s*#\s*version\s+(\d+)(?:\s+(\w+))?\s*$")
@@ -356,9 +375,12 @@ class _Source:
         self.stage = stage
         self.text = text
         self.name = name
-        self.masked = _mask_comments(text)
-        self.version, self.profile = _find_version(self.masked)
-        self.legacy = is_legacy(text)
+        analysis = analyze(text, name=name)
+        self.hidden = analysis.hidden_lines
+        self.insert_after = analysis.insert_after
+        self.masked = mask(text, self.hidden)
+        self.version, self.profile = _find_version(mask(text))
+        self.legacy = _is_legacy_code(self.masked, self.version, self.profile)
 
     def place(self, offset: int) -> str:
         """``file:line`` of a character offset."""
@@ -390,10 +412,14 @@ def is_legacy(source: str) -> bool:
 
     Legacy: no ``#version``, ``#version 100`` to ``140``, any ``compatibility`` profile, or
     a shader of any version that uses ``attribute``/``varying``/``gl_FragColor``/
-    fixed-function built-ins/``GL_EXT_geometry_shader4``.
+    fixed-function built-ins/``GL_EXT_geometry_shader4`` in active code.
     """
-    masked = _mask_comments(source)
-    version, profile = _find_version(masked)
+    version, profile = _find_version(mask(source))
+    return _is_legacy_code(analyze(source).active_code(), version, profile)
+
+
+def _is_legacy_code(masked: str, version: int | None, profile: str | None) -> bool:
+    """:func:`is_legacy` of active code (comments and inactive blocks blanked)."""
     if version is None:
         return True
     if profile == "es":
@@ -487,61 +513,112 @@ def _texcoord_size(sources: Iterable[_Source]) -> int:
 # geometry shader vertex counting
 
 
-def _functions(masked: str) -> dict[str, tuple[int, int]]:
-    """Top-level function bodies: name -> (start, end) offsets of the text inside braces."""
-    bodies: dict[str, tuple[int, int]] = {}
+_CODE_TOKEN = re.compile(r"[A-Za-z_]\w*|[{}();]")
+_LOOP_WORDS = frozenset({"for", "while", "do"})
+
+
+@dataclass
+class _Function:
+    emits: int = 0
+    calls: dict[str, int] = field(default_factory=dict)
+    loops: bool = False
+
+
+def _functions(masked: str) -> dict[str, _Function]:
+    """Top-level function bodies of active code: name -> what the body emits and calls.
+
+    One pass over the tokens. Overloads share a name; the one that emits most counts.
+    """
+    functions: dict[str, _Function] = {}
     depth = 0
-    start = 0
-    name: str | None = None
-    for i, ch in enumerate(masked):
-        if ch == "{":
-            if depth == 0:
-                head = re.search(r"\b(\w+)\s*\([^(){};]*\)\s*$", masked[:i])
-                name = head.group(1) if head else None
-                start = i + 1
+    parens = 0
+    candidate: str | None = None  # `name(` seen at top level
+    closed = False  # ... and its `)` was the last token
+    previous = ""
+    current: _Function | None = None
+    name = ""
+    for m in _CODE_TOKEN.finditer(masked):
+        token = m.group()
+        if depth == 0:
+            if token == "(":
+                if parens == 0:
+                    candidate = previous if previous[:1].isalpha() or previous[:1] == "_" else None
+                parens += 1
+                closed = False
+            elif token == ")":
+                parens = max(parens - 1, 0)
+                closed = parens == 0
+            elif token == "{":
+                if closed and candidate:
+                    current, name = _Function(), candidate
+                depth = 1
+                candidate, closed = None, False
+            elif token == ";":
+                candidate, closed, parens = None, False, 0
+            else:
+                closed = False if parens == 0 else closed
+        elif token == "{":
             depth += 1
-        elif ch == "}":
+        elif token == "}":
             depth -= 1
-            if depth == 0 and name:
-                bodies[name] = (start, i)
-                name = None
-    return bodies
+            if depth == 0 and current is not None:
+                old = functions.get(name)
+                if old is None or old.emits + sum(old.calls.values()) <= current.emits + sum(
+                    current.calls.values()
+                ):
+                    functions[name] = current
+                current = None
+        elif current is not None:
+            if token == "(" and previous not in ("(", ")", ";", "{", "}"):
+                if previous == "EmitVertex":
+                    current.emits += 1
+                elif previous not in _LOOP_WORDS:
+                    current.calls[previous] = current.calls.get(previous, 0) + 1
+            elif token in _LOOP_WORDS:
+                current.loops = True
+        previous = token
+    return functions
 
 
 def count_emits(source: str) -> tuple[int, bool]:
     """Upper bound of the vertices ``main`` of a geometry shader emits.
 
-    Counts ``EmitVertex()`` calls, following calls into helper functions (a helper that
-    emits twice, called three times, counts six). Returns ``(count, has_loops)``, where
-    ``has_loops`` says a ``for``/``while``/``do`` loop sits in a function that emits, so the
-    count is not an upper bound.
+    Counts ``EmitVertex()`` calls in active code, following calls into helper functions (a
+    helper that emits twice, called three times, counts six). Returns ``(count,
+    has_loops)``, where ``has_loops`` says a ``for``/``while``/``do`` loop sits in a function
+    that emits, so the count is not an upper bound. Linear in the size of the source.
     """
-    masked = _mask_comments(source)
-    bodies = _functions(masked)
-    counts: dict[str, int] = {}
+    return _count_emits_masked(analyze(source).active_code())
 
-    def count(fn: str, active: frozenset[str]) -> int:
-        if fn in counts:
-            return counts[fn]
-        start, end = bodies[fn]
-        body = masked[start:end]
-        total = len(_EMIT_RE.findall(body))
-        for other in bodies:
-            if other != fn and other not in active:
-                calls = len(re.findall(rf"\b{other}\s*\(", body))
-                if calls:
-                    total += calls * count(other, active | {fn})
-        counts[fn] = total
-        return total
 
-    if "main" not in bodies:
+def _count_emits_masked(masked: str) -> tuple[int, bool]:
+    functions = _functions(masked)
+    if "main" not in functions:
         return len(_EMIT_RE.findall(masked)), bool(_LOOP_RE.search(masked))
-    total = count("main", frozenset())
-    loops = any(
-        counts.get(fn, 0) and _LOOP_RE.search(masked[start:end])
-        for fn, (start, end) in bodies.items()
-    )
-    return total, bool(loops)
+    counts: dict[str, int] = {}
+    visiting: set[str] = set()
+    # Depth-first with an explicit stack: (function, whether its callees are counted).
+    stack: list[tuple[str, bool]] = [("main", False)]
+    while stack:
+        fn, ready = stack.pop()
+        if fn in counts:
+            continue
+        body = functions[fn]
+        if not ready:
+            visiting.add(fn)
+            stack.append((fn, True))
+            for other in body.calls:
+                if other in functions and other not in counts and other not in visiting:
+                    stack.append((other, False))
+            continue
+        visiting.discard(fn)
+        # A call back into a function still being counted (recursion, illegal in GLSL)
+        # adds nothing.
+        counts[fn] = body.emits + sum(
+            n * counts.get(other, 0) for other, n in body.calls.items() if other != fn
+        )
+    loops = any(counts.get(fn, 0) and f.loops for fn, f in functions.items())
+    return counts["main"], bool(loops)
 
 
 _COMPONENTS = {"float": 1, "int": 1, "uint": 1, "bool": 1}
@@ -600,7 +677,7 @@ def _library_closure(names: Iterable[str]) -> list[str]:
 
 def _rename_noise(editor: _Editor) -> list[str]:
     """Rename ``noiseN(`` calls to ``sw_noiseN(``; return the library files needed."""
-    masked = _mask_comments(editor.text)
+    masked = editor.masked()
     own = {m.group(1) for m in _NOISE_DEFINED_RE.finditer(masked)}
     used: set[str] = set()
 
@@ -736,7 +813,7 @@ def _geometry_layout(
     if not own_out:
         layout.output_layout = normalize_primitive(output_primitive or "triangle_strip", "output")
         if max_vertices is None:
-            count, loops = count_emits(src.text)
+            count, loops = _count_emits_masked(src.masked)
             if loops:
                 m = src.find(_LOOP_RE)
                 raise GLSLError(
@@ -783,18 +860,65 @@ def _guess_points(src: _Source) -> str:
     return "points"
 
 
+# Words before an identifier that do not make it a declaration (`return x;`, `in vec3 n`).
+_NOT_TYPES = frozenset(
+    {"return", "in", "out", "inout", "uniform", "attribute", "varying", "const", "centroid"}
+    | {"flat", "smooth", "noperspective", "invariant", "highp", "mediump", "lowp", "precision"}
+    | {"else", "case", "layout", "struct", "discard", "do", "define", "undef", "ifdef"}
+    | {"ifndef", "if", "elif", "defined", "extension", "version", "pragma", "line", "error"}
+)
+_DECL_TOKEN = re.compile(r"[A-Za-z_]\w*|\S")
+
+
+def _declared_names(masked: str, candidates: Iterable[str]) -> set[str]:
+    """Which ``candidates`` active code declares as identifiers (variables, parameters,
+    functions, members, macros): ``float sample;``, ``vec2 a, sample = b;``, ``#define
+    sample``. A word used only as what it is in core GLSL (``uint x;``) is not declared."""
+    wanted = set(candidates)
+    declared: set[str] = set()
+    tokens = [m.group() for m in _DECL_TOKEN.finditer(masked)]
+    depth = 0
+    list_depth: int | None = None  # bracket depth of an open `type a, b, ...` list
+    for i, token in enumerate(tokens):
+        if token in "([":
+            depth += 1
+        elif token in ")]":
+            depth -= 1
+        elif token in ";{}":
+            list_depth = None
+        elif token[0].isalpha() or token[0] == "_":
+            prev = tokens[i - 1] if i else ""
+            nxt = tokens[i + 1] if i + 1 < len(tokens) else ";"
+            if (prev[:1].isalpha() or prev[:1] == "_") and prev not in _NOT_TYPES:
+                if nxt in (";", ",", "=", "[", ")", "("):
+                    list_depth = depth
+                    if token in wanted:
+                        declared.add(token)
+            elif prev == "," and list_depth == depth and nxt in (";", ",", "=", "["):
+                if token in wanted:
+                    declared.add(token)
+            elif prev == "define" and i >= 2 and tokens[i - 2] == "#" and token in wanted:
+                declared.add(token)
+    return declared
+
+
 def _rename_reserved(editor: _Editor, src: _Source) -> dict[str, str]:
-    """Rename user identifiers that core GLSL reserves; return old -> new."""
+    """Rename user identifiers that core GLSL reserves; return old -> new.
+
+    Only words the legacy code declares as its own identifiers are renamed (a variable
+    named ``texture`` or ``sample``); ``uint`` written as a type stays ``uint``.
+    """
     renamed: dict[str, str] = {}
-    masked = _mask_comments(editor.text)
-    # `texture` is the core lookup function that texture2D() turns into.
-    if re.search(r"\btexture\b(?!\s*\()", masked):
+    old = src.version is None or src.version <= 120
+    words = {"texture", *(_NEW_KEYWORDS if old else ())}
+    declared = _declared_names(editor.masked(), words)
+    # `texture` is the core lookup function that texture2D() turns into: calls stay.
+    if "texture" in declared:
         editor.sub(re.compile(r"\btexture\b(?!\s*\()"), "sw_texture")
         renamed["texture"] = "sw_texture"
-    if src.version is None or src.version <= 120:
-        for word in sorted(_NEW_KEYWORDS):
-            if editor.sub(_word(word), f"sw_{word}"):
-                renamed[word] = f"sw_{word}"
+    for word in sorted(declared - {"texture"}):
+        if editor.sub(_word(word), f"sw_{word}"):
+            renamed[word] = f"sw_{word}"
     return renamed
 
 
@@ -803,7 +927,7 @@ def _convert_body(src: _Source, vertices_in: str | None) -> tuple[str, dict[str,
 
     Returns (text, renamed identifiers, extra declarations it needs).
     """
-    ed = _Editor(src.text)
+    ed = _Editor(src.text, src.hidden)
     stage = src.stage
     renamed = _rename_reserved(ed, src)
     extra: list[str] = []
@@ -883,29 +1007,37 @@ def _wrap_shadow_calls(ed: _Editor) -> None:
     """``shadow2D(s, c)`` -> ``vec4(texture(s, c))``: core returns a float, legacy a vec4."""
     names = "|".join(sorted(_SHADOW_FUNCS, key=len, reverse=True))
     pattern = re.compile(rf"\b({names})\s*\(")
-    while True:
-        masked = _mask_comments(ed.text)
-        matches = list(pattern.finditer(masked))
-        if not matches:
-            return
-        m = matches[-1]
-        depth = 0
-        close = None
-        for i in range(m.end() - 1, len(masked)):
-            if masked[i] == "(":
-                depth += 1
-            elif masked[i] == ")":
-                depth -= 1
-                if depth == 0:
-                    close = i
-                    break
-        core = _SHADOW_FUNCS[m.group(1)]
-        if close is None:  # unbalanced: let the driver report it, but in core spelling
-            ed.text = ed.text[: m.start()] + core + ed.text[m.start() + len(m.group(1)) :]
-            continue
-        gap = ed.text[m.end(1) : m.end() - 1]  # may hold a newline: keep it
-        args = ed.text[m.end() : close]
-        ed.text = ed.text[: m.start()] + f"vec4({core}{gap}({args}))" + ed.text[close + 1 :]
+    masked = ed.masked()
+    text = ed.text
+    closing: dict[int, int] = {}  # offset of each '(' -> offset of its ')'
+    opened: list[int] = []
+    for m in re.finditer(r"[()]", masked):
+        if m.group() == "(":
+            opened.append(m.start())
+        elif opened:
+            closing[opened.pop()] = m.start()
+
+    def rewrite(begin: int, end: int) -> str:
+        pieces: list[str] = []
+        at = begin
+        for m in pattern.finditer(masked, begin, end):
+            if m.start() < at:
+                continue
+            core = _SHADOW_FUNCS[m.group(1)]
+            close = closing.get(m.end() - 1)
+            pieces.append(text[at : m.start()])
+            if close is None or close >= end:
+                # Unbalanced: let the driver report it, but in core spelling.
+                pieces.append(core)
+                at = m.end(1)
+                continue
+            gap = text[m.end(1) : m.end() - 1]  # may hold a newline: keep it
+            pieces.append(f"vec4({core}{gap}({rewrite(m.end(), close)}))")
+            at = close + 1
+        pieces.append(text[at:end])
+        return "".join(pieces)
+
+    ed.text = rewrite(0, len(text))
 
 
 def _header_end(masked_lines: list[str]) -> int:
@@ -924,10 +1056,12 @@ def _assemble(
     masked_lines: list[str],
     injected: list[str],
     *,
+    insert_after: int,
     version_line: str | None,
     legacy: bool,
 ) -> tuple[list[str], list[int | None]]:
-    """Put the injected lines right after the ``#version``/``#extension`` lines.
+    """Put the injected lines after the 0-based line ``insert_after`` (the end of the
+    ``#version``/``#extension`` header, from :func:`~shaderworks.glsl.preprocessor.analyze`).
 
     With ``legacy``, the ``#version`` line becomes ``version_line`` (or one is added) and
     geometry-shader-4 extension lines are turned into comments; code that followed an
@@ -936,24 +1070,21 @@ def _assemble(
     head: list[tuple[str, int | None]] = []
     tail: list[tuple[str, int | None]] = []
     header = _header_end(masked_lines)
-    insert_after = -1  # index of the input line after which the injection goes
     has_version = False
     deferred: tuple[str, int] | None = None
     for i in range(header):
         mline = masked_lines[i]
         if _VERSION_RE.match(mline):
             has_version = True
-            insert_after = i
         else:
             m = _EXTENSION_RE.match(mline)
-            if m:
-                insert_after = i
-                if legacy and m.group(4).strip():
-                    # `#extension X : enable void` - the rest is code.
-                    deferred = (lines[i][m.start(4) :].strip(), i)
-                    break
+            if m and legacy and m.group(4).strip():
+                # `#extension X : enable void` - the rest is code.
+                deferred = (lines[i][m.start(4) :].strip(), i)
+                break
     if deferred is not None:
         header = deferred[1] + 1
+        insert_after = deferred[1]
     # Never inject into a block comment that runs past the insertion point.
     raw_text = "\n".join(lines)
     while deferred is None and 0 <= insert_after < len(lines) - 1:
@@ -998,8 +1129,8 @@ def _in_block(text: str, offset: int) -> bool:
     return False
 
 
-def _declared(text: str, names: Iterable[str]) -> list[str]:
-    masked = _mask_comments(text)
+def _declared(text: str, names: Iterable[str], hidden: Iterable[int]) -> list[str]:
+    masked = mask(text, list(hidden))
     return [n for n in names if _word(n).search(masked)]
 
 
@@ -1061,16 +1192,17 @@ def convert_program(
 
 def _convert_modern(src: _Source) -> ConvertedStage:
     """A core stage: unchanged apart from the noise functions it calls."""
-    ed = _Editor(src.text)
+    ed = _Editor(src.text, src.hidden)
     files = _rename_noise(ed)
     if not files:
         return ConvertedStage(src.text, list(range(src.text.count("\n") + 1)), False)
     lines = ed.text.split("\n")
-    masked_lines = _mask_comments(ed.text).split("\n")
+    masked_lines = ed.masked().split("\n")
     text_lines, origin = _assemble(
         lines,
         masked_lines,
         _noise_lines(files, es=src.profile == "es"),
+        insert_after=src.insert_after,
         version_line=None,
         legacy=False,
     )
@@ -1092,9 +1224,13 @@ def _convert_legacy(
     if stage == "geometry":
         layout = _geometry_layout(src, input_primitive, output_primitive, max_vertices)
     body, renamed, extra = _convert_body(src, layout.vertices_in if layout else None)
-    ed = _Editor(body)
+    ed = _Editor(body, src.hidden)
     noise_files = _rename_noise(ed)
-    body = ed.text
+    # The raised #version must not flip the author's `#if __VERSION__ >= 130` branches:
+    # __VERSION__ reads the version the stage was written for.
+    ed_version = _Editor(ed.text)
+    ed_version.sub(_word("__VERSION__"), str(src.version or 110))
+    body = ed_version.text
     if body.count("\n") != src.text.count("\n"):  # pragma: no cover - internal invariant
         raise AssertionError("legacy conversion changed the line count")
 
@@ -1107,14 +1243,14 @@ def _convert_legacy(
             injected.append(
                 f"layout({layout.output_layout}, max_vertices = {layout.max_vertices}) out;"
             )
-        if _word("sw_VerticesIn").search(_mask_comments(body)):
+        if _word("sw_VerticesIn").search(mask(body, src.hidden)):
             if layout.vertices_in and layout.vertices_in.isdigit():
                 injected.append(f"const int sw_VerticesIn = {layout.vertices_in};")
             else:
                 injected.append(f"#define sw_VerticesIn ({layout.vertices_in})")
-    attributes = _declared(body, LEGACY_ATTRIBUTES) if stage == "vertex" else []
+    attributes = _declared(body, LEGACY_ATTRIBUTES, src.hidden) if stage == "vertex" else []
     injected += [f"in {LEGACY_ATTRIBUTE_TYPES[a]} {a};" for a in attributes]
-    uniforms = _declared(body, LEGACY_UNIFORMS)
+    uniforms = _declared(body, LEGACY_UNIFORMS, src.hidden)
     injected += [f"uniform {LEGACY_UNIFORMS[u]} {u};" for u in uniforms]
 
     # Interface blocks: out = what this stage writes; in = what the previous stage writes
@@ -1137,8 +1273,9 @@ def _convert_legacy(
     lines = body.split("\n")
     text_lines, origin = _assemble(
         lines,
-        _mask_comments(body).split("\n"),
+        mask(body, src.hidden).split("\n"),
         injected,
+        insert_after=src.insert_after,
         version_line=f"#version {version} core",
         legacy=True,
     )
@@ -1156,7 +1293,7 @@ def _check_geometry_budget(
     src: _Source, body: str, writes: set[str], texcoords: int, max_vertices: int
 ) -> None:
     """max_vertices x components per vertex must fit GL_MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS."""
-    masked = _mask_comments(body)
+    masked = mask(body, src.hidden)
     per_vertex = 4  # gl_Position
     if re.search(r"(?<!\.)\bgl_PointSize\b", masked):  # written, not gl_in[i].gl_PointSize
         per_vertex += 1
