@@ -11,6 +11,7 @@ import weakref
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING, TypedDict
 
 import numpy as np
 
@@ -29,6 +30,9 @@ from shaderworks.scene.frame import FrameMatrices, FrameState
 from shaderworks.scene.light import Light
 from shaderworks.scene.mesh import Mesh
 from shaderworks.scene.mesh import load_mesh as _load_mesh
+
+if TYPE_CHECKING:
+    from typing_extensions import Unpack
 
 ShaderArg = str | os.PathLike[str] | ShaderSource | None
 
@@ -97,6 +101,33 @@ def _camera(value: Camera | str | None) -> Camera | None:
     return parse_camera(value)
 
 
+class DrawOptions(TypedDict, total=False):
+    """The keyword options of :func:`render`, :func:`check` and :func:`capture`.
+
+    Each is documented at :func:`make_draw`, which takes the same names.
+    """
+
+    shader: ShaderArg
+    mesh: str | os.PathLike[str] | Mesh | None
+    size: tuple[int, int]
+    uniforms: Mapping[str, object] | None
+    defines: Mapping[str, object] | None
+    primitive: str
+    camera: Camera | str | None
+    model: np.ndarray | None
+    lights: Sequence[Light]
+    time: float
+    frame: int
+    clear: tuple[float, float, float, float] | None
+    depth_test: bool | None
+    cull: str
+    blend: str
+    point_size: float
+    output_primitive: str | None
+    max_vertices: int | None
+    project_root: Path | None
+
+
 def make_draw(
     vertex: ShaderArg = None,
     fragment: ShaderArg = None,
@@ -124,7 +155,19 @@ def make_draw(
     project_root: Path | None = None,
     need_fragment: bool = True,
 ) -> DrawSpec:
-    """Resolve arguments into a :class:`DrawSpec` (compiles nothing yet)."""
+    """Resolve arguments into a :class:`DrawSpec` (compiles nothing yet).
+
+    ``mesh``: a built-in name, a mesh file or a :class:`Mesh` (default: the fullscreen quad
+    for a fragment-only draw, else the sphere). ``size``: (width, height). ``uniforms``: name
+    to value (a file path for a sampler). ``defines``: ``#define``s for every stage.
+    ``primitive``: how the mesh is drawn (``triangles``, ``points``, ``lines_adjacency``...).
+    ``camera``: a :class:`Camera` or ``"eye=0,0,3;target=0,0,0;fov=45"`` (default: framing
+    the mesh from +z). ``model``: 4x4 model matrix. ``lights``, ``time``, ``frame``: what the
+    built-in uniforms report. ``clear``: RGBA or None (keep). ``depth_test`` (default: on
+    unless fragment-only), ``cull``, ``blend``, ``point_size``: pipeline state.
+    ``output_primitive`` and ``max_vertices``: for legacy geometry shaders. ``varyings``:
+    outputs to capture. ``project_root``: where quoted ``#include``s may reach.
+    """
     from shaderworks.scene.primitives import check_primitive
 
     primitive = check_primitive(primitive, place="primitive")
@@ -213,17 +256,28 @@ class Renderer:
     def __exit__(self, *exc: object) -> None:
         self.close()
 
-    def frame_uint8(self, *, components: int = 4, **options: object) -> np.ndarray:
+    def frame_uint8(
+        self,
+        *,
+        components: int = 4,
+        time: float | None = None,
+        frame: int | None = None,
+        camera: Camera | None = None,
+    ) -> np.ndarray:
         """Like :meth:`frame`, read back as 8-bit (H, W, components): 3 drops alpha (video)."""
-        self._draw(**options)  # type: ignore[arg-type]
+        self._draw(time=time, frame=frame, camera=camera)
         return self.target.read_uint8(components=components)
 
-    def frame(self, *, time: float | None = None, frame: int | None = None, camera=None) -> Image:
+    def frame(
+        self, *, time: float | None = None, frame: int | None = None, camera: Camera | None = None
+    ) -> Image:
         """Draw a frame and read it back as float32 (H, W, 4), row 0 at the top."""
         self._draw(time=time, frame=frame, camera=camera)
         return as_image(self.target.read())
 
-    def _draw(self, *, time: float | None = None, frame: int | None = None, camera=None) -> None:
+    def _draw(
+        self, *, time: float | None = None, frame: int | None = None, camera: Camera | None = None
+    ) -> None:
         if not self._lease.alive:
             raise InputError("this Renderer was closed", hint="make a new Renderer(spec)")
         spec = self.spec
@@ -247,7 +301,7 @@ def render(
     vertex: ShaderArg = None,
     fragment: ShaderArg = None,
     geometry: ShaderArg = None,
-    **options: object,
+    **options: Unpack[DrawOptions],
 ) -> Image:
     """Render once and return a float32 (H, W, 4) array, row 0 at the top.
 
@@ -259,7 +313,7 @@ def render(
     ``lights``, ``time``, ``frame``, ``clear``, ``depth_test``, ``cull``, ``blend``,
     ``output_primitive`` and ``max_vertices`` (legacy geometry shaders).
     """
-    spec = make_draw(vertex, fragment, geometry, **options)  # type: ignore[arg-type]
+    spec = make_draw(vertex, fragment, geometry, **options)
     with Renderer(spec) as renderer:
         return renderer.frame()
 
@@ -270,7 +324,7 @@ def capture(
     *,
     varyings: Sequence[str],
     instances: int = 1,
-    **options: object,
+    **options: Unpack[DrawOptions],
 ) -> Capture:
     """Run the vertex (and geometry) stage and capture ``varyings`` by transform feedback.
 
@@ -280,7 +334,7 @@ def capture(
     if not varyings:
         raise InputError("capture needs at least one varying name", hint="varyings=['gl_Position']")
     options.setdefault("primitive", "points")
-    spec = make_draw(vertex, None, geometry, varyings=varyings, need_fragment=False, **options)  # type: ignore[arg-type]
+    spec = make_draw(vertex, None, geometry, varyings=varyings, need_fragment=False, **options)
     compiled = build_program(spec.request)
     state = spec.frame_state()
     textures = _sampler_textures(compiled, spec.uniforms)
@@ -299,10 +353,10 @@ def check(
     vertex: ShaderArg = None,
     fragment: ShaderArg = None,
     geometry: ShaderArg = None,
-    **options: object,
+    **options: Unpack[DrawOptions],
 ) -> CompiledProgram:
     """Compile and link only; raises :class:`~shaderworks.errors.GLSLError` on failure."""
     options.setdefault("mesh", "quad")
-    spec = make_draw(vertex, fragment, geometry, **options)  # type: ignore[arg-type]
+    spec = make_draw(vertex, fragment, geometry, **options)
     get_context()
     return build_program(spec.request)
