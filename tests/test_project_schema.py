@@ -710,6 +710,25 @@ BAD_INLINE = [
         r"passes\[0\]\.inputs\.t: expected a string, got an integer",
         None,
     ),
+    # tables of the wrong type, and values pydantic's own checks catch
+    ("project = 3\n" + PASS, (), r"project: expected a table, got an integer", "[project]"),
+    ("[targets]\ng = 3\n" + PASS, (), r"targets\.g: expected a table", "[targets.g]"),
+    ("lights = 3\n" + PASS, (), r"lights: expected an array of tables", "[[lights]]"),
+    ("[project]\nfps = inf\n" + PASS, (), r"fps: inf is out of range; accepted: above 0", None),
+    ("[project]\nframes = true\n" + PASS, (), r"frames: expected an integer, got a boolean", None),
+    ("[camera]\nturntable = 1\n" + PASS, (), r"turntable: expected true or false", None),
+    (
+        PASS + "primitive = 'TRIANGLES'\nmesh = 3\n",
+        (),
+        r"passes\[0\]\.mesh: expected a string",
+        None,
+    ),
+    (
+        "[targets.g]\ncolors = ['a', 'b', 'c', 'd', 'e', 'f', 'g', 'h', 'i']\n" + PASS,
+        (),
+        r"targets\.g\.colors: 9 colour attachments; at most 8",
+        None,
+    ),
     # TOML errors
     ('[[passes]]\nfragment = "main.frag', (), r"shaderworks\.toml:2:\d+: TOML syntax error", None),
     (

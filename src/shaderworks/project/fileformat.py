@@ -586,10 +586,13 @@ class _Table(BaseModel):
 
     model_config = ConfigDict(extra="forbid", strict=True)
     needs: ClassVar[Mapping[str, str]] = {}  # required key -> message when it is missing
+    example: ClassVar[str] = ""  # the table written in TOML, for hints ("NAME": its key)
 
 
 class ProjectInfo(_Table):
     """The ``[project]`` table: name, output size, animation length, the saved output."""
+
+    example: ClassVar[str] = '[project] name = "demo"'
 
     name: Text | None = Field(
         default=None,
@@ -633,6 +636,8 @@ class ProjectInfo(_Table):
 
 class CameraTable(_Table):
     """The ``[camera]`` table: a perspective camera looking from ``eye`` at ``target``."""
+
+    example: ClassVar[str] = "[camera] eye = [0, 0, 3]"
 
     eye: Vec3 = Field(default=[0.0, 0.0, 3.0], description="Camera position.", examples=[[0, 0, 3]])
     target: Vec3 = Field(
@@ -696,6 +701,8 @@ class CameraTable(_Table):
 class LightTable(_Table):
     """One ``[[lights]]`` entry; the first feeds the LightPos / LightColor uniforms."""
 
+    example: ClassVar[str] = "[[lights]] position = [2, 2, 4]"
+
     needs: ClassVar[Mapping[str, str]] = {"position": "a light needs a position"}
     position: Vec3 = Field(description="World-space position.", examples=[[2, 2, 4]])
     color: Colour3 = Field(
@@ -714,6 +721,8 @@ class LightTable(_Table):
 
 class TextureTable(_Table):
     """A ``[textures.NAME]`` table: an image (2d), a ``.npy`` volume (3d) or a cube map."""
+
+    example: ClassVar[str] = '[textures.NAME] file = "NAME.png"'
 
     kind: Annotated[TextureKind, _choice(TextureKind, "texture kind")] | None = Field(
         default=None,
@@ -819,6 +828,8 @@ class TextureTable(_Table):
 class TargetTable(_Table):
     """A ``[targets.NAME]`` table: an off-screen render target (colour attachments, depth)."""
 
+    example: ClassVar[str] = '[targets.NAME] colors = { color = "rgba16f" }'
+
     size: Size | None = Field(
         default=None,
         description="[width, height] (default: project.size).",
@@ -906,6 +917,8 @@ def _scale(value: object) -> object:
 class ModelTable(_Table):
     """A pass's ``model`` table: ModelToWorldMatrix = T * Rz * Ry * Rx * S (degrees)."""
 
+    example: ClassVar[str] = "model = { rotate = [0, 30, 0] }"
+
     translate: Vec3 = Field(default=[0.0, 0.0, 0.0], examples=[[0, 0, 0]], description="Offset.")
     rotate: Vec3 = Field(
         default=[0.0, 0.0, 0.0],
@@ -962,6 +975,8 @@ def is_mesh_file(mesh: str) -> bool:
 
 class PassTable(_Table):
     """One ``[[passes]]`` entry; passes run in the order written, every frame."""
+
+    example: ClassVar[str] = '[[passes]] fragment = "main.frag"'
 
     name: Annotated[str, Field(pattern=_NAME_PATTERN), BeforeValidator(_pass_name)] | None = Field(
         default=None,
@@ -1585,7 +1600,20 @@ def _translate(error: Mapping[str, Any]) -> tuple[str, str, str | None]:
                 "expected an array of tables",
                 (f"write each {noun} as [[{name}]], not [{name}]"),
             )
-        return key, f"expected an array of tables, got {kind_of(value)} ({show(value)})", None
+        item = _unwrap(get_args(_unwrap(info.annotation))[0]) if info is not None else None
+        example = getattr(item, "example", "")
+        return (
+            key,
+            f"expected an array of tables, got {kind_of(value)} ({show(value)})",
+            f"write e.g. {example}" if example else None,
+        )
+    if kind in ("model_type", "model_attributes_type") and model is not None and model.example:
+        example = model.example.replace("NAME", str(loc[-1]))
+        return (
+            key,
+            f"expected a table, got {kind_of(value)} ({show(value)})",
+            (f"write e.g. {example}"),
+        )
     if kind in _WANTED:
         return (
             key,
@@ -1600,7 +1628,11 @@ def _translate(error: Mapping[str, Any]) -> tuple[str, str, str | None]:
             _example(name, info),
         )
     if kind == "finite_number":
-        return key, f"{show(value)} is not a finite number", _example(name, info)
+        return (
+            key,
+            f"{show(value)} is out of range; accepted: {_bounds(info, False)}",
+            _example(name, info),
+        )
     if kind in ("string_too_short",):
         return key, "is empty", _example(name, info)
     if kind in ("too_short", "too_long"):
