@@ -290,3 +290,16 @@ def test_gl_worker_serves_many_threads_and_gives_the_context_back(gl) -> None:
     assert session().owner[0] == threading.get_ident()
     with pytest.raises(GLWorkerError, match="closed"):
         worker.submit(sw.render, fragment=WHITE_FRAG)
+
+
+def test_the_gl_layer_reads_the_one_vocabulary() -> None:
+    import moderngl
+
+    from shaderworks import vocabulary
+    from shaderworks.gl import draw, targets
+
+    assert draw.MODES is vocabulary.GL_MODES
+    assert targets.COLOR_FORMATS is vocabulary.COLOR_FORMATS
+    for name, mode in vocabulary.GL_MODES.items():
+        assert getattr(moderngl, name.upper()) == mode, name
+    assert set(draw._BLEND_FUNCTIONS) == set(vocabulary.BlendMode) - {vocabulary.BlendMode.NONE}

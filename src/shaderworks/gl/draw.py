@@ -20,20 +20,9 @@ from shaderworks.scene.frame import BUILTIN_UNIFORMS, FrameMatrices, builtin_val
 from shaderworks.scene.mesh import Mesh
 from shaderworks.scene.primitives import index_buffer
 from shaderworks.uniform_values import coerce_uniform
+from shaderworks.vocabulary import GL_MODES, BlendMode, CullMode
 
-MODES: dict[str, int] = {
-    "points": moderngl.POINTS,
-    "lines": moderngl.LINES,
-    "line_strip": moderngl.LINE_STRIP,
-    "line_loop": moderngl.LINE_LOOP,
-    "triangles": moderngl.TRIANGLES,
-    "triangle_strip": moderngl.TRIANGLE_STRIP,
-    "triangle_fan": moderngl.TRIANGLE_FAN,
-    "lines_adjacency": moderngl.LINES_ADJACENCY,
-    "line_strip_adjacency": moderngl.LINE_STRIP_ADJACENCY,
-    "triangles_adjacency": moderngl.TRIANGLES_ADJACENCY,
-    "triangle_strip_adjacency": moderngl.TRIANGLE_STRIP_ADJACENCY,
-}
+MODES: Mapping[str, int] = GL_MODES  # primitive name -> GL mode, from the one vocabulary
 
 # Which mesh array an attribute name reads; unknown names fall back to their location.
 ATTRIBUTE_ALIASES: dict[str, tuple[str, ...]] = {
@@ -81,6 +70,13 @@ _NAME_TO_ARRAY = {alias: array for array, names in ATTRIBUTE_ALIASES.items() for
 _ARRAY_FORMATS = {"positions": "3f", "normals": "3f", "uvs": "2f", "tangents": "4f", "colors": "4f"}
 
 
+_BLEND_FUNCTIONS: dict[BlendMode, tuple[int, ...]] = {
+    BlendMode.ALPHA: moderngl.DEFAULT_BLENDING,
+    BlendMode.ADDITIVE: moderngl.ADDITIVE_BLENDING,
+    BlendMode.MULTIPLY: (moderngl.DST_COLOR, moderngl.ZERO),
+}
+
+
 @dataclass
 class PassState:
     """Fixed-function state for one pass."""
@@ -89,8 +85,8 @@ class PassState:
     clear_depth: bool = True
     depth_test: bool = True
     depth_write: bool = True
-    cull: str = "none"  # none | back | front
-    blend: str = "none"  # none | alpha | additive | multiply
+    cull: str = CullMode.NONE.value  # a vocabulary CullMode
+    blend: str = BlendMode.NONE.value  # a vocabulary BlendMode
     point_size: float = 1.0
 
 
@@ -314,16 +310,12 @@ def apply_state(state: PassState) -> None:
     flags = moderngl.NOTHING
     if state.depth_test:
         flags |= moderngl.DEPTH_TEST
-    if state.cull in ("back", "front"):
+    if state.cull in (CullMode.BACK, CullMode.FRONT):
         flags |= moderngl.CULL_FACE
         ctx.cull_face = state.cull
-    if state.blend != "none":
+    if state.blend != BlendMode.NONE:
         flags |= moderngl.BLEND
-        ctx.blend_func = {
-            "alpha": moderngl.DEFAULT_BLENDING,
-            "additive": moderngl.ADDITIVE_BLENDING,
-            "multiply": (moderngl.DST_COLOR, moderngl.ZERO),
-        }[state.blend]
+        ctx.blend_func = _BLEND_FUNCTIONS[BlendMode(state.blend)]
     flags |= moderngl.PROGRAM_POINT_SIZE
     ctx.enable_only(flags)
     ctx.point_size = state.point_size

@@ -32,6 +32,7 @@ import numpy as np
 from shaderworks.errors import InputError
 from shaderworks.gl.context import get_context
 from shaderworks.gl.session import session
+from shaderworks.vocabulary import COLOR_FORMATS, MAX_SIZE
 
 # GL enums used by the raw calls below.
 _GL_TEXTURE_2D_ARRAY = 0x8C1A
@@ -82,19 +83,6 @@ _GL_SIGNATURES: dict[str, tuple[object, tuple[object, ...]]] = {
     ),
 }
 
-# format name -> (components, moderngl dtype)
-COLOR_FORMATS: dict[str, tuple[int, str]] = {
-    "r8": (1, "f1"),
-    "rg8": (2, "f1"),
-    "rgba8": (4, "f1"),
-    "rgba16f": (4, "f2"),
-    "rgba32f": (4, "f4"),
-    "rg16f": (2, "f2"),
-    "rg32f": (2, "f4"),
-    "r16f": (1, "f2"),
-    "r32f": (1, "f4"),
-}
-MAX_SIZE = 16384
 
 
 @cache
