@@ -182,6 +182,11 @@ class _Frame:
     edits: list[tuple[int, int, str]] = field(default_factory=list)
 
 
+def _short(name: str) -> str:
+    """A file's name for a chain in a message: library names whole, paths by file name."""
+    return name if name.startswith("<") else Path(name).name
+
+
 def _line_count(text: str) -> int:
     if not text:
         return 0
@@ -345,7 +350,7 @@ class _Expander:
             return  # each file once
         display = self.display_name(resolved)
         if len(frames) >= MAX_INCLUDE_DEPTH:
-            names = [f.name for f in frames] + [display]
+            names = [_short(f.name) for f in frames] + [_short(display)]
             shown = names if len(names) <= 8 else [*names[:3], "...", *names[-3:]]
             raise GLSLError(
                 f"#include nests deeper than {MAX_INCLUDE_DEPTH} files "
