@@ -12,7 +12,7 @@ import json
 import sys
 import textwrap
 from pathlib import Path
-from typing import Any
+from typing import Any, get_args
 
 import jsonschema
 import pydantic
@@ -293,6 +293,20 @@ def test_names_module_re_exports_the_vocabulary() -> None:
     assert dict(names.PRIMITIVE_INPUTS) == {
         p.name: (p.gs_vertices, p.gs_input) for p in vocabulary.PRIMITIVE_TABLE
     }
+
+
+def test_type_names_match_the_enums() -> None:
+    assert get_args(vocabulary.CullModeName) == vocabulary.CULL_MODES
+    assert get_args(vocabulary.BlendModeName) == vocabulary.BLEND_MODES
+    assert get_args(vocabulary.StageName) == vocabulary.STAGES
+    assert get_args(vocabulary.TextureKindName) == vocabulary.TEXTURE_KINDS
+    assert get_args(vocabulary.TextureFilterName) == vocabulary.TEXTURE_FILTERS
+    assert get_args(vocabulary.TextureWrapName) == vocabulary.TEXTURE_WRAPS
+    assert tuple(s.value for s in vocabulary.Stage) == vocabulary.STAGES
+    assert tuple(p.value for p in vocabulary.Primitive) == vocabulary.PRIMITIVES
+    assert tuple(g.value for g in vocabulary.GeometryInput) == vocabulary.GEOMETRY_INPUTS
+    assert tuple(g.value for g in vocabulary.GeometryOutput) == vocabulary.GEOMETRY_OUTPUTS
+    assert set(vocabulary.GEOMETRY_INPUTS) == set(vocabulary.PRIMITIVE_CLASS.values())
 
 
 def test_gl_modes_are_moderngls() -> None:

@@ -108,20 +108,6 @@ Primitive = Enum(  # type: ignore[misc]
 )
 Primitive.__doc__ = "A draw primitive (glDrawArrays mode)."
 
-GEOMETRY_INPUTS: tuple[str, ...] = (
-    "points",
-    "lines",
-    "lines_adjacency",
-    "triangles",
-    "triangles_adjacency",
-)
-"""Input layout qualifiers of a geometry shader."""
-GEOMETRY_INPUT_VERTICES: Mapping[str, int] = MappingProxyType(
-    {name: PRIMITIVE_INFO[name].gs_vertices for name in GEOMETRY_INPUTS}
-)
-GEOMETRY_OUTPUTS: tuple[str, ...] = ("points", "line_strip", "triangle_strip")
-"""Output layout qualifiers of a geometry shader."""
-
 
 class GeometryInput(str, Enum):
     """What a geometry shader receives (``layout(triangles) in;``)."""
@@ -139,6 +125,15 @@ class GeometryOutput(str, Enum):
     POINTS = "points"
     LINE_STRIP = "line_strip"
     TRIANGLE_STRIP = "triangle_strip"
+
+
+GEOMETRY_INPUTS: tuple[str, ...] = tuple(g.value for g in GeometryInput)
+"""Input layout qualifiers of a geometry shader."""
+GEOMETRY_INPUT_VERTICES: Mapping[str, int] = MappingProxyType(
+    {name: PRIMITIVE_INFO[name].gs_vertices for name in GEOMETRY_INPUTS}
+)
+GEOMETRY_OUTPUTS: tuple[str, ...] = tuple(g.value for g in GeometryOutput)
+"""Output layout qualifiers of a geometry shader."""
 
 
 # -- render state --------------------------------------------------------------------------
@@ -161,6 +156,9 @@ class BlendMode(str, Enum):
     MULTIPLY = "multiply"  # src * dst
 
 
+# The same names as types, for annotations (tests check they match the enums).
+CullModeName = Literal["none", "back", "front"]
+BlendModeName = Literal["none", "alpha", "additive", "multiply"]
 CULL_MODES: tuple[str, ...] = tuple(m.value for m in CullMode)
 BLEND_MODES: tuple[str, ...] = tuple(m.value for m in BlendMode)
 
@@ -223,6 +221,9 @@ class TextureWrap(str, Enum):
     MIRROR = "mirror"
 
 
+TextureKindName = Literal["2d", "3d", "cube"]
+TextureFilterName = Literal["linear", "nearest", "mipmap"]
+TextureWrapName = Literal["repeat", "clamp", "mirror"]
 TEXTURE_KINDS: tuple[str, ...] = tuple(k.value for k in TextureKind)
 TEXTURE_FILTERS: tuple[str, ...] = tuple(f.value for f in TextureFilter)
 TEXTURE_WRAPS: tuple[str, ...] = tuple(w.value for w in TextureWrap)
@@ -279,9 +280,11 @@ __all__ = [
     "TEXTURE_KINDS",
     "TEXTURE_WRAPS",
     "BlendMode",
+    "BlendModeName",
     "ColorFormat",
     "ColorFormatName",
     "CullMode",
+    "CullModeName",
     "GeometryInput",
     "GeometryOutput",
     "Primitive",
@@ -289,6 +292,9 @@ __all__ = [
     "Stage",
     "StageName",
     "TextureFilter",
+    "TextureFilterName",
     "TextureKind",
+    "TextureKindName",
     "TextureWrap",
+    "TextureWrapName",
 ]

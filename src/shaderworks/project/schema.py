@@ -2,11 +2,15 @@
 
 A project is a folder holding ``shaderworks.toml`` and the files it names (shaders,
 meshes, textures). Every path in the file is relative to that folder and must stay
-inside it. :func:`load_project` reads the file, checks all of it, and returns a
-frozen :class:`Project`; every mistake raises :class:`~shaderworks.errors.ProjectError`
-naming the file, the key path (``passes[1].cull``, ``targets.gbuffer.colors.normal``;
-pass indices count from 0), the bad value, what is accepted, and a did-you-mean hint
-where one helps. TOML syntax errors carry ``file:line:column``.
+inside it. :func:`load_project` reads the file, checks all of it against the pydantic
+model :class:`~shaderworks.project.fileformat.ProjectFile` (which also gives
+:func:`json_schema`, ``shaderworks schema``), and returns a frozen :class:`Project`
+(plain dataclasses: defaults applied, paths absolute). The names it accepts (primitives,
+formats, modes, limits) come from :mod:`shaderworks.vocabulary`. Every mistake raises
+:class:`~shaderworks.errors.ProjectError` naming the file, the key path (``passes[1].cull``,
+``targets.gbuffer.colors.normal``; pass indices count from 0), the bad value, what is
+accepted, and a did-you-mean hint or an example where one helps. TOML syntax errors carry
+``file:line:column``.
 
 The format::
 
@@ -153,7 +157,12 @@ from shaderworks.vocabulary import (
     TEXTURE_FILTERS,
     TEXTURE_KINDS,
     TEXTURE_WRAPS,
+    BlendModeName,
+    CullModeName,
     StageName,
+    TextureFilterName,
+    TextureKindName,
+    TextureWrapName,
 )
 
 if sys.version_info >= (3, 11):
@@ -207,11 +216,11 @@ class Texture:
     """
 
     name: str
-    kind: Literal["2d", "3d", "cube"]
+    kind: TextureKindName
     file: Path | None
     faces: tuple[Path, ...] = ()
-    filter: Literal["linear", "nearest", "mipmap"] = "linear"
-    wrap: Literal["repeat", "clamp", "mirror"] = "repeat"
+    filter: TextureFilterName = "linear"
+    wrap: TextureWrapName = "repeat"
 
     @property
     def is_equirect(self) -> bool:
@@ -342,8 +351,8 @@ class Pass:
     clear_depth: bool = True
     depth_test: bool = False
     depth_write: bool = False
-    cull: Literal["none", "back", "front"] = "none"
-    blend: Literal["none", "alpha", "additive", "multiply"] = "none"
+    cull: CullModeName = "none"
+    blend: BlendModeName = "none"
     inputs: Mapping[str, InputRef] = field(default_factory=lambda: MappingProxyType({}))
     uniforms: Mapping[str, Any] = field(default_factory=lambda: MappingProxyType({}))
     defines: Mapping[str, str] = field(default_factory=lambda: MappingProxyType({}))
