@@ -149,7 +149,9 @@ def test_includes_in_comments_are_not_resolved(tmp_path: Path) -> None:
 
 def test_include_with_semicolon(tmp_path: Path) -> None:
     write(tmp_path, "util.glsl", "float twice(float x) { return 2.0 * x; }\n")
-    main = write(tmp_path, "m.frag", '#version 330\n#include "util.glsl";\n#include "util.glsl" ;\n')
+    main = write(
+        tmp_path, "m.frag", '#version 330\n#include "util.glsl";\n#include "util.glsl" ;\n'
+    )
     pre = preprocess(load_source(main), project_root=tmp_path)
     assert pre.text.count("float twice") == 1
     assert pre.files[1].endswith("util.glsl")
@@ -184,7 +186,7 @@ def test_include_guard_and_defines_across_files(tmp_path: Path) -> None:
     write(tmp_path, "lib.glsl", "#ifndef LIB\n#define LIB\n#define QUALITY 3\nfloat lib;\n#endif\n")
     text = (
         '#version 330\n#include "lib.glsl"\n#if QUALITY > 2\n#include "hq.glsl"\n#endif\n'
-        "#if QUALITY > 5\n#include \"missing.glsl\"\n#endif\n"
+        '#if QUALITY > 5\n#include "missing.glsl"\n#endif\n'
     )
     write(tmp_path, "hq.glsl", "float hq;\n")
     pre = preprocess(source(text), project_root=tmp_path)
@@ -321,7 +323,10 @@ def test_legacy_renames_only_declared_reserved_words() -> None:
 
 
 def test_emit_count_skips_inactive_code() -> None:
-    gs = "#if 0\nvoid main() { EmitVertex(); EmitVertex(); }\n#else\nvoid main() { EmitVertex(); }\n#endif\n"
+    gs = (
+        "#if 0\nvoid main() { EmitVertex(); EmitVertex(); }\n"
+        "#else\nvoid main() { EmitVertex(); }\n#endif\n"
+    )
     assert count_emits(gs) == (1, False)
 
 
@@ -373,7 +378,11 @@ def test_emit_count_work_grows_linearly(monkeypatch: pytest.MonkeyPatch) -> None
 
 
 def test_driver_text_has_no_include_in_any_form(tmp_path: Path) -> None:
-    write(tmp_path, "lib.glsl", '// uses #include "other.glsl" in a comment\nfloat lib() { return 1.0; }\n')
+    write(
+        tmp_path,
+        "lib.glsl",
+        '// uses #include "other.glsl" in a comment\nfloat lib() { return 1.0; }\n',
+    )
     fs = write(
         tmp_path,
         "m.frag",
@@ -390,7 +399,7 @@ def test_driver_text_has_no_include_in_any_form(tmp_path: Path) -> None:
 
 @pytest.mark.parametrize(
     "comment",
-    ['// #include "x"', '/* #include "x" */', '/* a\n #include <shaderworks/x.glsl>\n */'],
+    ['// #include "x"', '/* #include "x" */', "/* a\n #include <shaderworks/x.glsl>\n */"],
 )
 def test_comment_includes_compile(gl, comment: str) -> None:
     fs = FS.replace("out vec4 color;", f"{comment}\nout vec4 color;")

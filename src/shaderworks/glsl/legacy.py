@@ -219,6 +219,29 @@ def _word(name: str) -> re.Pattern[str]:
     return re.compile(rf"\b{name}\b")
 
 
+@cache
+def _required(pattern: str) -> str | None:
+    """The word every match of a ``\\bword...`` pattern contains, or None."""
+    m = re.match(r"\\b([A-Za-z_]\w*)", pattern)
+    if m is None:
+        return None
+    depth = 0
+    for ch in pattern:
+        depth += ch == "("
+        depth -= ch == ")"
+        if ch == "|" and depth == 0:
+            return None  # a top-level alternative need not hold the word
+    return m.group(1)
+
+
+def _absent(pattern: re.Pattern[str], masked: str) -> bool:
+    """True when ``pattern`` cannot match: its word is nowhere in the text. Patterns that
+    start with ``\\b`` miss the regex engine's literal-prefix search; this is its quick
+    stand-in."""
+    word = _required(pattern.pattern)
+    return word is not None and word not in masked
+
+
 class _Editor:
     """Rewrites active code (not comments, not the 0-based ``hidden`` lines), keeping every
     newline where it was."""
@@ -226,13 +249,19 @@ class _Editor:
     def __init__(self, text: str, hidden: Iterable[int] = ()) -> None:
         self.text = text
         self.hidden = list(hidden)
+        self._masked: tuple[str, str] | None = None  # (text, its mask)
 
     def masked(self) -> str:
-        return mask(self.text, self.hidden)
+        """The text with comments and hidden lines blanked (cached while the text stays)."""
+        if self._masked is None or self._masked[0] is not self.text:
+            self._masked = (self.text, mask(self.text, self.hidden))
+        return self._masked[1]
 
     def sub(self, pattern: re.Pattern[str], repl: str | Callable[[re.Match[str]], str]) -> int:
         """Replace the matches of ``pattern`` in code; return how many there were."""
         masked = self.masked()
+        if _absent(pattern, masked):
+            return 0
         pieces: list[str] = []
         last = 0
         count = 0
@@ -387,10 +416,12 @@ class _Source:
         return f"{self.name}:{self.masked.count(chr(10), 0, offset) + 1}"
 
     def find(self, pattern: re.Pattern[str]) -> re.Match[str] | None:
+        if _absent(pattern, self.masked):
+            return None
         return pattern.search(self.masked)
 
     def uses(self, name: str) -> bool:
-        return _word(name).search(self.masked) is not None
+        return name in self.masked and _word(name).search(self.masked) is not None
 
 
 def _find_version(masked: str) -> tuple[int | None, str | None]:
@@ -876,6 +907,8 @@ def _declared_names(masked: str, candidates: Iterable[str]) -> set[str]:
     sample``. A word used only as what it is in core GLSL (``uint x;``) is not declared."""
     wanted = set(candidates)
     declared: set[str] = set()
+    if not re.search(r"\b(?:" + "|".join(sorted(wanted)) + r")\b", masked):
+        return declared
     tokens = [m.group() for m in _DECL_TOKEN.finditer(masked)]
     depth = 0
     list_depth: int | None = None  # bracket depth of an open `type a, b, ...` list

@@ -35,13 +35,13 @@ _FINE = re.compile(
     re.S,
 )
 
-# Coarse tokens for whole files: code runs are swallowed in one match.
+# Coarse tokens for whole files: a run of code (blanks inside it included) is one match.
 _COARSE = re.compile(
     rf"(?P<comment>{COMMENT})"
     r"|(?P<newline>\n)"
     r"|(?P<space>(?:[ \t\r\f\v]|\\\r?\n)+)"
     r"|(?P<hash>\#)"
-    r"|(?P<code>[^\n/#\s\\]+|[/\\])",
+    r"|(?P<code>[^\n/#\\]+|[/\\])",
     re.S,
 )
 
