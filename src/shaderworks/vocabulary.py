@@ -27,6 +27,8 @@ MAX_COLOR_ATTACHMENTS = 8
 """Colour attachments of one target (GL_MAX_DRAW_BUFFERS that GL 3.3+ guarantees)."""
 MAX_GEOMETRY_VERTICES_OUT = 1024
 """GL_MAX_GEOMETRY_OUTPUT_VERTICES on Mesa llvmpipe (and the GL 4.x minimum is 256)."""
+MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS = 1024
+"""GL_MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS that every GL 3.2+ driver offers (llvmpipe: 1024)."""
 MAX_LAYERS = 2048
 """Layers of a layered target (GL_MAX_ARRAY_TEXTURE_LAYERS that GL 4.5 guarantees)."""
 
@@ -262,6 +264,7 @@ __all__ = [
     "GEOMETRY_OUTPUTS",
     "GL_MODES",
     "MAX_COLOR_ATTACHMENTS",
+    "MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS",
     "MAX_GEOMETRY_VERTICES_OUT",
     "MAX_LAYERS",
     "MAX_SIZE",
