@@ -191,6 +191,7 @@ def make_draw(
     if depth_test is None:
         depth_test = not fullscreen
     width, height = check_size(size)
+    resolved_camera: Camera | None
     if camera is None:
         resolved_camera = _default_camera(resolved_mesh, width / height)
     else:

@@ -70,9 +70,9 @@ _NAME_TO_ARRAY = {alias: array for array, names in ATTRIBUTE_ALIASES.items() for
 _ARRAY_FORMATS = {"positions": "3f", "normals": "3f", "uvs": "2f", "tangents": "4f", "colors": "4f"}
 
 
-_BLEND_FUNCTIONS: dict[BlendMode, tuple[int, ...]] = {
-    BlendMode.ALPHA: moderngl.DEFAULT_BLENDING,
-    BlendMode.ADDITIVE: moderngl.ADDITIVE_BLENDING,
+_BLEND_FUNCTIONS: dict[BlendMode, tuple[int, int]] = {
+    BlendMode.ALPHA: (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA),
+    BlendMode.ADDITIVE: (moderngl.ONE, moderngl.ONE),
     BlendMode.MULTIPLY: (moderngl.DST_COLOR, moderngl.ZERO),
 }
 

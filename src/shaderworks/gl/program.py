@@ -432,9 +432,14 @@ def _compile(request: ProgramRequest, stages: dict[Stage, StageSource]) -> Compi
     for stage in stages.values():
         renamed.update(stage.renamed)
     ctx = get_context()
-    kwargs = {f"{stage}_shader": s.text for stage, s in stages.items()}
+    geometry = stages.get("geometry")
     try:
-        program = ctx.program(**kwargs, varyings=list(request.varyings))
+        program = ctx.program(
+            vertex_shader=stages["vertex"].text,
+            geometry_shader=geometry.text if geometry else None,
+            fragment_shader=stages["fragment"].text if "fragment" in stages else None,
+            varyings=tuple(request.varyings),
+        )
     except moderngl.Error as exc:
         raise _compile_error(str(exc), stages) from None
     if "geometry" in stages:
@@ -449,7 +454,10 @@ def _compile(request: ProgramRequest, stages: dict[Stage, StageSource]) -> Compi
         member = program[name]
         if isinstance(member, moderngl.Uniform):
             uniforms[name] = UniformInfo(
-                name, glsl_type_name(member.gl_type), member.array_length, member
+                name,
+                glsl_type_name(member.gl_type),  # type: ignore[attr-defined]  # not in the stub
+                member.array_length,
+                member,
             )
         elif isinstance(member, moderngl.Attribute):
             attributes[name] = member

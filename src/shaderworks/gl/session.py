@@ -220,13 +220,15 @@ class GLSession:
         self.meshes: BoundedCache[int, Any] = BoundedCache(
             "mesh-buffers", max_items=64, max_bytes=512 * MiB, on_evict=self._mesh_evicted
         )
-        self.vertex_arrays: BoundedCache[Hashable, Any] = BoundedCache(
+        # (id of the program, id of the mesh, primitive) -> (VAO, vertex count, weak mesh)
+        self.vertex_arrays: BoundedCache[tuple[int, int, str], Any] = BoundedCache(
             "vertex-arrays", max_items=256, max_bytes=1 << 62
         )
         self.textures: BoundedCache[Hashable, Any] = BoundedCache(
             "textures", max_items=64, max_bytes=512 * MiB
         )
-        self.targets: BoundedCache[Hashable, Any] = BoundedCache(
+        # (target shape, id of the target) -> a free RenderTarget
+        self.targets: BoundedCache[tuple[Any, int], Any] = BoundedCache(
             "free-targets", max_items=16, max_bytes=512 * MiB
         )
 

@@ -84,7 +84,6 @@ _GL_SIGNATURES: dict[str, tuple[object, tuple[object, ...]]] = {
 }
 
 
-
 @cache
 def _gl_function(name: str) -> Callable[..., object]:
     """A core GL entry point for the current context, typed for ctypes.
