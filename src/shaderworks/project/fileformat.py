@@ -1024,7 +1024,7 @@ class PassTable(_Table):
         examples=[10],
     )
     primitive: Annotated[Primitive, _choice(Primitive, "primitive")] = Field(
-        default=Primitive.TRIANGLES,
+        default=Primitive("triangles"),
         description=f"Draw primitive: {listing(PRIMITIVES)}.",
         examples=["triangles"],
     )
@@ -1131,7 +1131,7 @@ class PassTable(_Table):
             root = _root(info)
             self._stages = scan_stages(resolve_file(root, self.shader)) if root else STAGES
         else:
-            self._stages = tuple(separate)  # type: ignore[assignment]
+            self._stages = tuple(separate)
         return self
 
     @property
@@ -1507,9 +1507,9 @@ def _is_model(annotation: Any) -> bool:
     return isinstance(annotation, type) and issubclass(annotation, BaseModel)
 
 
-def _field_at(loc: tuple[str | int, ...]) -> tuple[str | None, FieldInfo | None, type | None]:
+def _field_at(loc: tuple[str | int, ...]) -> tuple[str | None, FieldInfo | None, Any]:
     """(the last field's name, its FieldInfo, the model the path ends in) for an error loc."""
-    model: type[BaseModel] | None = ProjectFile
+    model: Any = ProjectFile  # a model class while the path is in a table
     annotation: Any = None
     name: str | None = None
     info: FieldInfo | None = None
@@ -1607,8 +1607,9 @@ def _translate(error: Mapping[str, Any]) -> tuple[str, str, str | None]:
             f"expected an array of tables, got {kind_of(value)} ({show(value)})",
             f"write e.g. {example}" if example else None,
         )
-    if kind in ("model_type", "model_attributes_type") and model is not None and model.example:
-        example = model.example.replace("NAME", str(loc[-1]))
+    table_example = str(getattr(model, "example", ""))
+    if kind in ("model_type", "model_attributes_type") and table_example:
+        example = table_example.replace("NAME", str(loc[-1]))
         return (
             key,
             f"expected a table, got {kind_of(value)} ({show(value)})",

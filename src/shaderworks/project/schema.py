@@ -538,19 +538,27 @@ def resolve(doc: ProjectFile, file: Path) -> Project:
             kind,  # type: ignore[arg-type]
             _fmt.resolve_file(root, file_text) if file_text is not None else None,
             tuple(_fmt.resolve_file(root, f) for f in t.faces or ()),
-            t.filter.value,  # type: ignore[arg-type]
-            (t.wrap.value if t.wrap else ("clamp" if kind == "cube" else "repeat")),  # type: ignore[arg-type]
+            t.filter.value,
+            (t.wrap.value if t.wrap else ("clamp" if kind == "cube" else "repeat")),
         )
     targets: dict[str, Target] = {
         SCREEN: Target(SCREEN, size, (Attachment("color", "rgba32f", 0),), True, 1, False, True)
     }
-    for name, t in doc.targets.items():
+    for name, table in doc.targets.items():
         colors = tuple(
-            Attachment(a, fmt, location) for location, (a, fmt) in enumerate(t.attachments.items())
+            Attachment(a, fmt, location)
+            for location, (a, fmt) in enumerate(table.attachments.items())
         )
-        layers = t.layers if t.layers is not None else (6 if t.cube else 1)
+        layers = table.layers if table.layers is not None else (6 if table.cube else 1)
         targets[name] = Target(
-            name, _fmt.target_size(t, size), colors, t.depth, layers, t.cube, False, t.scale
+            name,
+            _fmt.target_size(table, size),
+            colors,
+            table.depth,
+            layers,
+            table.cube,
+            False,
+            table.scale,
         )
     pass_targets = [p.target for p in doc.passes]
     passes = tuple(
@@ -636,8 +644,8 @@ def _resolve_pass(
         clear_depth=clear_depth,
         depth_test=depth_test,
         depth_write=depth_write,
-        cull=p.cull.value,  # type: ignore[arg-type]
-        blend=p.blend.value,  # type: ignore[arg-type]
+        cull=p.cull.value,
+        blend=p.blend.value,
         inputs=MappingProxyType(inputs),
         uniforms=MappingProxyType(_flat_uniforms(p.uniforms)),
         defines=MappingProxyType(_define_texts(p.defines)),
