@@ -30,12 +30,56 @@ MAX_EXPANSION = 100_000
 MAX_NESTING = 200
 
 
-@dataclass(frozen=True)
 class Macro:
-    """A ``#define``: parameters (None: object-like) and replacement tokens."""
+    """A ``#define``: parameters (None: object-like) and replacement tokens.
 
-    params: tuple[str, ...] | None
-    body: tuple[Token, ...]
+    A macro read from a directive is parsed when an ``#if`` first expands it: most
+    ``#define`` bodies are never needed here.
+    """
+
+    __slots__ = ("_params", "_body", "_directive", "_place")
+
+    def __init__(
+        self,
+        params: tuple[str, ...] | None = None,
+        body: tuple[Token, ...] = (),
+        *,
+        directive: Directive | None = None,
+        place: str = "",
+    ) -> None:
+        self._params = params
+        self._body = body
+        self._directive = directive
+        self._place = place
+
+    def _parse(self) -> None:
+        directive, self._directive = self._directive, None
+        if directive is None:
+            return
+        tokens = directive.tokens
+        name, rest = tokens[0], tokens[1:]
+        if rest and rest[0].text == "(" and rest[0].start == name.start + len(name.text):
+            close = next((i for i, t in enumerate(rest) if t.text == ")"), None)
+            if close is None:
+                raise GLSLError(
+                    f"#define {name.text}( has no closing parenthesis",
+                    place=self._place,
+                    hint="close the parameter list",
+                )
+            self._params = tuple(t.text for t in rest[1:close] if t.kind == "ident")
+            self._body = tuple(rest[close + 1 :])
+        else:
+            self._body = tuple(rest)
+
+    @property
+    def params(self) -> tuple[str, ...] | None:
+        self._parse()
+        return self._params
+
+    @property
+    def body(self) -> tuple[Token, ...]:
+        self._parse()
+        return self._body
 
 
 def _number(value: int, at: Token | None = None) -> Token:
@@ -63,8 +107,18 @@ def predefined_macros(
     return macros
 
 
+_MACRO_NAME = re.compile(r"[ \t]+([A-Za-z_]\w*)")
+
+
 def define_macro(directive: Directive, macros: dict[str, Macro], place: str) -> None:
     """Apply an active ``#define`` or ``#undef`` to ``macros``."""
+    m = _MACRO_NAME.match(directive.text, directive.name_start + len(directive.name), directive.end)
+    if m is not None:
+        if directive.name == "undef":
+            macros.pop(m.group(1), None)
+        else:
+            macros[m.group(1)] = Macro(directive=directive, place=place)
+        return
     tokens = directive.tokens
     if not tokens or tokens[0].kind != "ident":
         raise GLSLError(
@@ -72,21 +126,10 @@ def define_macro(directive: Directive, macros: dict[str, Macro], place: str) -> 
             place=place,
             hint=f"write #{directive.name} NAME" + (" value" if directive.name == "define" else ""),
         )
-    name = tokens[0].text
     if directive.name == "undef":
-        macros.pop(name, None)
-        return
-    rest = tokens[1:]
-    if rest and rest[0].text == "(" and rest[0].start == tokens[0].start + len(name):
-        close = next((i for i, t in enumerate(rest) if t.text == ")"), None)
-        if close is None:
-            raise GLSLError(
-                f"#define {name}( has no closing parenthesis", place=place, hint="close the list"
-            )
-        params = tuple(t.text for t in rest[1:close] if t.kind == "ident")
-        macros[name] = Macro(params, tuple(rest[close + 1 :]))
+        macros.pop(tokens[0].text, None)
     else:
-        macros[name] = Macro(None, tuple(rest))
+        macros[tokens[0].text] = Macro(directive=directive, place=place)
 
 
 # --------------------------------------------------------------------------------------

@@ -46,6 +46,9 @@ _COARSE = re.compile(
 )
 
 
+_NAME = re.compile(r"[ \t]*([A-Za-z_]\w*)")
+
+
 class Token(NamedTuple):
     """One token: kind (``ident``, ``number``, ``punct``, ``comment``, ``other``), its text,
     its offset in the text it came from, and its 0-based line there."""
@@ -82,8 +85,8 @@ class Directive:
 
     name: str
     """The directive's name (``if``, ``include``, ...); "" for a lone ``#``."""
-    tokens: list[Token]
-    """Fine tokens after the name, comments left out."""
+    text: str
+    """The text the directive was read from (its tokens are cut from it when first asked)."""
     start: int
     """Offset of the ``#``."""
     end: int
@@ -94,6 +97,21 @@ class Directive:
     """0-based line of the newline that ends the directive (its last line)."""
     name_start: int = 0
     """Offset of the name (equal to ``end`` when there is none)."""
+    _tokens: list[Token] | None = field(default=None, repr=False)
+
+    @property
+    def tokens(self) -> list[Token]:
+        """Fine tokens after the name, comments left out (a long ``#define`` body is only
+        tokenized when something needs it)."""
+        if self._tokens is None:
+            after = self.name_start + len(self.name) if self.name else self.start + 1
+            self._tokens = code_tokens(self.text[after : self.end], offset=after, line=self.line)
+            # Lines of tokens after a continuation or block comment count from the '#'.
+            first_newline = self.text.find("\n", self.start, after)
+            if first_newline != -1:
+                extra = self.text.count("\n", self.start, after)
+                self._tokens = [t._replace(line=t.line + extra) for t in self._tokens]
+        return self._tokens
 
     @property
     def is_conditional(self) -> bool:
@@ -140,19 +158,16 @@ def scan(text: str) -> Scanned:
     last_code_line = -1
 
     def finish(end_line: int) -> None:
-        body = text[directive_at + 1 : directive_end]
-        # Comments inside a directive count as one blank each.
-        tokens = code_tokens(body, offset=directive_at + 1, line=directive_line)
-        name = ""
-        name_start = directive_end
-        if tokens and tokens[0].kind == "ident":
-            name = tokens[0].text
-            name_start = tokens[0].start
-            tokens = tokens[1:]
+        m = _NAME.match(text, directive_at + 1, directive_end)
+        if m is not None:
+            name, name_start = m.group(1), m.start(1)
+        else:  # a comment before the name, or no name: read the tokens
+            tokens = code_tokens(text[directive_at + 1 : directive_end], offset=directive_at + 1)
+            name, name_start = "", directive_end
+            if tokens and tokens[0].kind == "ident":
+                name, name_start = tokens[0].text, tokens[0].start
         items.append(
-            Directive(
-                name, tokens, directive_at, directive_end, directive_line, end_line, name_start
-            )
+            Directive(name, text, directive_at, directive_end, directive_line, end_line, name_start)
         )
 
     for m in _COARSE.finditer(text):
