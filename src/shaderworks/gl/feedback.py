@@ -18,6 +18,7 @@ from shaderworks.image import png_bytes
 from shaderworks.scene.frame import FrameMatrices
 from shaderworks.scene.mesh import Mesh
 from shaderworks.scene.primitives import vertices_per_primitive
+from shaderworks.vocabulary import PRIMITIVE_INFO, PRIMITIVE_TABLE
 
 _OUT = re.compile(
     r"\bout\s+(?:(?:flat|smooth|noperspective|highp|mediump|lowp|invariant)\s+)*"
@@ -44,21 +45,14 @@ _TYPES = {
 _BUILTIN_OUTPUTS = {"gl_Position": ("vec4", 1), "gl_PointSize": ("float", 1)}
 # A geometry shader's output type -> (captured primitive, vertices per primitive). moderngl
 # reports it already as the transform-feedback mode (strips as lines/triangles).
-_GS_OUTPUT = {
-    0x0000: ("points", 1),
-    0x0001: ("lines", 2),
-    0x0003: ("lines", 2),
-    0x0004: ("triangles", 3),
-    0x0005: ("triangles", 3),
+# What a geometry shader's output layout (by GL mode) or a plain draw's primitive is
+# captured as: (primitive type, vertices per primitive).
+_GS_OUTPUT: dict[int, tuple[str, int]] = {
+    PRIMITIVE_INFO[name].gl_mode: (PRIMITIVE_INFO[name].gs_input, PRIMITIVE_INFO[name].gs_vertices)
+    for name in ("points", "lines", "line_strip", "triangles", "triangle_strip")
 }
-_DRAW_OUTPUT = {
-    "points": ("points", 1),
-    "lines": ("lines", 2),
-    "line_strip": ("lines", 2),
-    "line_loop": ("lines", 2),
-    "triangles": ("triangles", 3),
-    "triangle_strip": ("triangles", 3),
-    "triangle_fan": ("triangles", 3),
+_DRAW_OUTPUT: dict[str, tuple[str, int]] = {
+    p.name: (p.gs_input, p.gs_vertices) for p in PRIMITIVE_TABLE if not p.adjacency
 }
 
 

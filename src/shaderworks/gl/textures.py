@@ -13,14 +13,15 @@ from shaderworks.errors import InputError
 from shaderworks.gl.context import get_context
 from shaderworks.gl.session import session
 from shaderworks.io.images import load_texture_image
+from shaderworks.vocabulary import CUBE_FACES, TEXTURE_WRAPS, TextureFilter
 
-FILTERS = {
-    "linear": (moderngl.LINEAR, moderngl.LINEAR),
-    "nearest": (moderngl.NEAREST, moderngl.NEAREST),
-    "mipmap": (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR),
+# The GL (min, mag) filters of each vocabulary TextureFilter.
+FILTERS: dict[str, tuple[int, int]] = {
+    TextureFilter.LINEAR.value: (moderngl.LINEAR, moderngl.LINEAR),
+    TextureFilter.NEAREST.value: (moderngl.NEAREST, moderngl.NEAREST),
+    TextureFilter.MIPMAP.value: (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR),
 }
-WRAPS = ("repeat", "clamp", "mirror")
-CUBE_FACES = ("+x", "-x", "+y", "-y", "+z", "-z")
+WRAPS = TEXTURE_WRAPS
 
 
 def _as_float(array: np.ndarray, place: str) -> np.ndarray:
@@ -38,7 +39,7 @@ def _setup(texture: moderngl.Texture | moderngl.Texture3D, filter: str, wrap: st
         raise InputError(f"unknown texture filter {filter!r}", hint="use " + ", ".join(FILTERS))
     if wrap not in WRAPS:
         raise InputError(f"unknown texture wrap {wrap!r}", hint="use " + ", ".join(WRAPS))
-    if filter == "mipmap":
+    if filter == TextureFilter.MIPMAP:
         texture.build_mipmaps()
     texture.filter = FILTERS[filter]
     repeat = wrap != "clamp"
@@ -112,7 +113,7 @@ def texture_cube(
     texture = get_context().texture_cube((shape[1], shape[0]), components, data, dtype="f4")
     if filter not in FILTERS:
         raise InputError(f"unknown texture filter {filter!r}", hint="use " + ", ".join(FILTERS))
-    if filter == "mipmap":
+    if filter == TextureFilter.MIPMAP:
         texture.build_mipmaps()
     texture.filter = FILTERS[filter]
     return texture
