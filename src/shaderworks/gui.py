@@ -182,7 +182,8 @@ class _Handler(BaseHTTPRequestHandler):
             body = json.dumps(controls(self.runner)).encode()
             self._send(200, "application/json", body)
         elif url.path == "/render.png":
-            values = {k: v[-1] for k, v in parse_qs(url.query, keep_blank_values=False).items()}
+            query = parse_qs(url.query, keep_blank_values=False)
+            values: dict[str, object] = {k: v[-1] for k, v in query.items()}
             try:
                 self.runner.extra_uniforms = values
                 image = self.runner.render_frame(0)

@@ -5,11 +5,17 @@ from __future__ import annotations
 import argparse
 import sys
 from pathlib import Path
+from typing import TYPE_CHECKING, cast
 
 from shaderworks.cli.main import parse_defines, parse_sets
 from shaderworks.errors import InputError
 from shaderworks.progress import progress_bar
 from shaderworks.scene.primitives import check_primitive
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from shaderworks.scene.camera import Camera
 
 DEFAULT_SIZE = (512, 512)
 
@@ -18,7 +24,10 @@ def _clear(text: str) -> tuple[float, float, float, float]:
     from shaderworks.uniform_values import coerce_uniform
 
     value = coerce_uniform("--clear", text, "vec4", place="--clear")
-    return tuple(float(v) for v in value)  # type: ignore[union-attr, return-value]
+    # cast: a vec4 comes back as four numbers; the return type cannot say so (it depends on
+    # the GLSL type named by a string)
+    r, g, b, a = cast("tuple[float, float, float, float]", value)
+    return (float(r), float(g), float(b), float(a))
 
 
 def render_animation(frames, count: int, output: Path, fps: float) -> Path:  # noqa: ANN001
@@ -137,17 +146,20 @@ def cmd_render(args: argparse.Namespace) -> int:
 
     spec = _draw_from_args(args)
     renderer = api.Renderer(spec, color_format="rgba8" if eight_bit else "rgba32f")
-    if kind == "video":  # GIF and MP4 keep no alpha: read three channels only
 
-        def read(**options: object) -> object:
-            return renderer.frame_uint8(components=3, **options)
+    def draw(
+        *, time: float | None = None, frame: int | None = None, camera: Camera | None = None
+    ) -> np.ndarray:
+        if kind == "video":  # GIF and MP4 keep no alpha: read three channels only
+            return renderer.frame_uint8(components=3, time=time, frame=frame, camera=camera)
+        if eight_bit:
+            return renderer.frame_uint8(time=time, frame=frame, camera=camera)
+        return renderer.frame(time=time, frame=frame, camera=camera)
 
-    else:
-        read = renderer.frame_uint8 if eight_bit else renderer.frame  # type: ignore[assignment]
     frames = args.frames or 1
     fps = args.fps or 30.0
     if kind == "image" and frames == 1 and not args.turntable:
-        write_image(output, read())
+        write_image(output, draw())
         print(output)
         return 0
     base = spec.camera or Camera.framing(spec.mesh, aspect=spec.size[0] / spec.size[1])
@@ -155,7 +167,7 @@ def cmd_render(args: argparse.Namespace) -> int:
     def frame_images():  # noqa: ANN202
         for i in range(frames):
             camera = base.orbit(360.0 * i / frames) if args.turntable else base
-            yield read(time=args.time + i / fps, frame=i, camera=camera)
+            yield draw(time=args.time + i / fps, frame=i, camera=camera)
 
     render_animation(frame_images(), frames, output, fps)
     print(output)
@@ -351,6 +363,7 @@ def cmd_gui(args: argparse.Namespace) -> int:
             f"--port {args.port}: cannot listen ({exc.strerror})", hint="try --port 0"
         ) from None
     host, port = server.server_address[:2]
+    assert isinstance(host, str)  # an AF_INET socket names its host as str (stubs allow bytes)
     print(f"tuning {args.project}: open http://{host}:{port}/  (Ctrl-C stops)", flush=True)
     try:
         server.serve_forever()

@@ -277,8 +277,8 @@ def _spectrum(sec: _Section, figs: _Figures, size: int, seed: int, opts: dict[st
     total /= ISOTROPY_SEEDS
     lattice = 1.0 / PIXELS_PER_CELL
     bands = {
-        "main": tuple(b * lattice for b in quality.MAIN_BAND),
-        "harmonic": tuple(b * lattice for b in quality.HARMONIC_BAND),
+        label: (lo * lattice, hi * lattice)
+        for label, (lo, hi) in (("main", quality.MAIN_BAND), ("harmonic", quality.HARMONIC_BAND))
     }
     freq, radial = quality.radial_profile(total)
     fig, axes = figs.new(13, 4, 1, 3)

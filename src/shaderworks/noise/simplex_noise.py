@@ -43,8 +43,8 @@ before hashing it, so corners one period apart get the same gradient.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
-from typing import Any
+from collections.abc import Callable, Iterable, Sequence
+from typing import Any, Literal, cast, overload
 
 import numpy as np
 
@@ -191,7 +191,8 @@ def _pcg4d_x(x: np.ndarray, y: np.ndarray, z: np.ndarray, w: np.ndarray) -> np.n
     return x
 
 
-_PCG_X = {1: _pcg1, 2: _pcg2d_x, 3: _pcg3d_x, 4: _pcg4d_x}
+# Callable[...]: one hash per dimension, each taking that many coordinate arrays
+_PCG_X: dict[int, Callable[..., np.ndarray]] = {1: _pcg1, 2: _pcg2d_x, 3: _pcg3d_x, 4: _pcg4d_x}
 
 
 def _cell_u32(cell: np.ndarray, seed_mix: np.uint32) -> np.ndarray:
@@ -442,18 +443,18 @@ def _check_period(period: object, dimension: int) -> tuple[int, ...] | None:
     if isinstance(period, int | np.integer) and not isinstance(period, bool):
         period = (int(period),) * dimension
     try:
-        values = tuple(period)  # type: ignore[arg-type]
+        # cast: any object may come in; one that is not iterable raises TypeError, caught here
+        values: tuple[object, ...] = tuple(cast("Iterable[object]", period))
     except TypeError:
         values = ()
-    if len(values) != dimension or any(
-        isinstance(p, bool) or not isinstance(p, int | np.integer) for p in values
-    ):
+    whole = [p for p in values if isinstance(p, int | np.integer) and not isinstance(p, bool)]
+    if len(values) != dimension or len(whole) != len(values):
         raise InputError(
             f"period must be {dimension} whole numbers (one per axis), got {period!r}",
             place="period",
             hint="e.g. period=(8, 4); 0 means no wrapping along that axis",
         )
-    result = tuple(int(p) for p in values)
+    result = tuple(int(p) for p in whole)
     if any(p < 0 or p > _MAX_PERIOD for p in result):
         raise InputError(
             f"period values must be between 0 and {_MAX_PERIOD}, got {result}", place="period"
@@ -511,6 +512,45 @@ def _run(
     return value.reshape(shape), grad.reshape(*shape, dimension)
 
 
+@overload
+def simplex_noise(
+    x: Any,
+    y: Any = None,
+    z: Any = None,
+    w: Any = None,
+    *,
+    seed: int = 0,
+    grad: Literal[False] = False,
+    period: Sequence[int] | int | None = None,
+) -> np.ndarray: ...
+
+
+@overload
+def simplex_noise(
+    x: Any,
+    y: Any = None,
+    z: Any = None,
+    w: Any = None,
+    *,
+    seed: int = 0,
+    grad: Literal[True],
+    period: Sequence[int] | int | None = None,
+) -> tuple[np.ndarray, np.ndarray]: ...
+
+
+@overload
+def simplex_noise(
+    x: Any,
+    y: Any = None,
+    z: Any = None,
+    w: Any = None,
+    *,
+    seed: int = 0,
+    grad: bool = False,
+    period: Sequence[int] | int | None = None,
+) -> np.ndarray | tuple[np.ndarray, np.ndarray]: ...
+
+
 def simplex_noise(
     x: Any,
     y: Any = None,
@@ -546,6 +586,7 @@ def simplex_noise(
     periods = _check_period(period, dimension)
     coords = _coordinates(axes)
     want_grad = bool(grad)
+    block: Block
     if periods is None:
         block = {1: _block1, 2: _block2, 3: _block3, 4: _block4}[dimension]
         return _run(block, coords, seed_value, want_grad)

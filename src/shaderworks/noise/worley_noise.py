@@ -245,7 +245,7 @@ def _check_combine(combine: Any) -> tuple[float, float, float, float]:
         raise _fail("combine", combine, "four numbers (c1, c2, c3, c4)") from None
     if len(values) != 4 or not all(math.isfinite(v) for v in values):
         raise _fail("combine", combine, "four finite numbers (c1, c2, c3, c4)")
-    return values  # type: ignore[return-value]
+    return values  # len() narrows the tuple to four floats
 
 
 def coordinates(*axes: Any) -> tuple[list[np.ndarray], tuple[int, ...]]:

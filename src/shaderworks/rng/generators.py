@@ -454,7 +454,7 @@ class NumpyPCG64(Generator):
 class _HashSpec:
     include: str
     dims: int
-    numpy: Callable[..., object]
+    numpy: Callable[..., np.ndarray | tuple[np.ndarray, ...]]  # one array per output component
 
 
 _HASHES = {
@@ -510,8 +510,9 @@ class CounterHash(Generator):
         dims = self.spec.dims
         cells = [hashes.hash_cell(counters.astype(np.int64), self.seed)]
         cells += [hashes.hash_cell(np.zeros_like(counters, dtype=np.int64), self.seed)] * (dims - 1)
-        result = self.spec.numpy(*cells)
-        return np.stack(result if dims > 1 else [result], axis=1).astype(np.uint32)
+        result = self.spec.numpy(*cells)  # a tuple of d arrays for d > 1, one array for d = 1
+        parts = list(result) if isinstance(result, tuple) else [result]
+        return np.stack(parts, axis=1).astype(np.uint32)
 
     def _gl_hash(self, counters: np.ndarray) -> np.ndarray:
         from shaderworks.noise import gl_backend

@@ -21,6 +21,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from shaderworks.rng.generators import LCG, RANDU, CounterHash, Generator, SinHash
 
@@ -212,7 +213,7 @@ def cloud_mesh(points: np.ndarray, *, edges: bool = True):  # noqa: ANN201
     return Mesh.from_arrays(pts, np.zeros((0, 3), np.uint32), colors=colors, name="cloud")
 
 
-def view_camera(direction: Sequence[float], up: Sequence[float] = (0.0, 1.0, 0.0), fov=1.2):  # noqa: ANN001, ANN201
+def view_camera(direction: ArrayLike, up: ArrayLike = (0.0, 1.0, 0.0), fov: float = 1.2) -> Camera:
     """A camera looking at the cube's centre from ``direction``, nearly orthographic.
 
     A tiny field of view from far away: under a wide perspective, planes that do not pass
@@ -227,7 +228,7 @@ def view_camera(direction: Sequence[float], up: Sequence[float] = (0.0, 1.0, 0.0
     return Camera(
         eye=tuple(eye),
         target=CENTER,
-        up=tuple(up),
+        up=tuple(np.asarray(up, dtype=np.float64)),  # Camera checks for three finite numbers
         fov_y=fov,
         near=distance - 1.5,
         far=distance + 1.5,
@@ -242,7 +243,7 @@ def _perpendicular(normal: np.ndarray) -> np.ndarray:
     return p / np.linalg.norm(p)
 
 
-def edge_on_camera(normal: Sequence[float]):  # noqa: ANN201
+def edge_on_camera(normal: ArrayLike) -> Camera:
     """The camera looking along the planes with this normal, the normal pointing up.
 
     Looking *along the normal* would show the planes face-on, stacked and invisible;

@@ -238,7 +238,7 @@ def _spectral_table(r: GeneratorReport) -> str:
     )
     rows = []
     for row in s.rows():
-        vector = ", ".join(str(x) for x in row["vector"])  # type: ignore[union-attr]
+        vector = ", ".join(str(x) for x in row["vector"])
         rows.append(
             f"<tr><td>{row['t']}</td><td>{row['nu2']}</td><td>{row['nu']:.6g}</td>"
             f"<td>{row['spacing']:.4g}</td><td>{row['mu']:.4g}</td><td>{row['planes']}</td>"
@@ -328,11 +328,12 @@ def _generator_section(r: GeneratorReport) -> str:
     views.append(_img(r.images["turntable"], f"{r.name} turntable", 320))
     parts.append('<div class="row">' + "".join(views) + "</div>")
     caption = "Triples (x<sub>i</sub>, x<sub>i+1</sub>, x<sub>i+2</sub>) rendered as points"
-    if r.plane_vector is not None:
+    # plane_vector is only set from a spectral result; naming both lets the type checker see it
+    if r.spectral is not None and r.plane_vector is not None:
         vector = ", ".join(str(x) for x in r.plane_vector)
         caption += (
             f"; oblique view, the view along the planes with normal ({vector}) "
-            f"({r.spectral.planes[3] if r.spectral else '?'} planes cross the cube, "
+            f"({r.spectral.planes[3]} planes cross the cube, "
             f"{r.spectral.spacing[3]:.3g} apart), and a turn about an axis perpendicular "
             "to that normal"
         )

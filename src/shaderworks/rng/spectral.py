@@ -31,10 +31,24 @@ from dataclasses import dataclass, field
 from fractions import Fraction
 from itertools import product
 from math import gcd, isqrt
+from typing import TypedDict
 
 from shaderworks.errors import InputError
 
 Vector = tuple[int, ...]
+
+
+class SpectralRow(TypedDict):
+    """One row of :meth:`SpectralResult.rows`: the measures of one dimension t."""
+
+    t: int
+    nu2: int
+    nu: float
+    spacing: float
+    mu: float
+    planes: int
+    vector: Vector
+    rating: str
 
 
 def _dot(u: list[int] | Vector, v: list[int] | Vector) -> int:
@@ -269,19 +283,19 @@ class SpectralResult:
     def dimensions(self) -> list[int]:
         return sorted(self.nu_squared)
 
-    def rows(self) -> list[dict[str, object]]:
+    def rows(self) -> list[SpectralRow]:
         """One dict per t: t, nu2, nu, spacing, mu, planes, vector, rating."""
         return [
-            {
-                "t": t,
-                "nu2": self.nu_squared[t],
-                "nu": self.nu[t],
-                "spacing": self.spacing[t],
-                "mu": self.mu[t],
-                "planes": self.planes[t],
-                "vector": self.vectors[t],
-                "rating": knuth_rating(self.mu[t]),
-            }
+            SpectralRow(
+                t=t,
+                nu2=self.nu_squared[t],
+                nu=self.nu[t],
+                spacing=self.spacing[t],
+                mu=self.mu[t],
+                planes=self.planes[t],
+                vector=self.vectors[t],
+                rating=knuth_rating(self.mu[t]),
+            )
             for t in self.dimensions
         ]
 
@@ -308,7 +322,7 @@ class SpectralResult:
                 f"{row['spacing']:.4g}",
                 f"{row['mu']:.4g}",
                 str(row["planes"]),
-                "(" + ", ".join(str(x) for x in row["vector"]) + ")",  # type: ignore[union-attr]
+                "(" + ", ".join(str(x) for x in row["vector"]) + ")",
                 str(row["rating"]),
             ]
             for row in self.rows()

@@ -55,7 +55,7 @@ def look_at(
         raise InputError("eye and target are the same point", hint="move the eye away")
     f = _unit(forward)
     side = np.cross(f, u)
-    if np.linalg.norm(side) < 1e-9 * max(np.linalg.norm(u), 1e-300):
+    if np.linalg.norm(side) < 1e-9 * max(float(np.linalg.norm(u)), 1e-300):
         raise InputError(
             f"up {tuple(u)} is parallel to the viewing direction {tuple(np.round(f, 6))}",
             hint="choose another up vector, e.g. up=0,0,1",
@@ -315,10 +315,10 @@ def parse_camera(text: str, *, base: Camera | None = None, place: str = "--camer
         result = replace(camera, **values)
         result.view_matrix()  # catches eye == target and up parallel to the view
     except InputError as exc:
-        hint = f"{exc.hint}; accepted form: {_CAMERA_FORM}" if exc.hint else None
+        detail = f"{exc.hint}; accepted form: {_CAMERA_FORM}" if exc.hint else None
         raise InputError(
             f"camera {text!r}: {exc.message}",
-            hint=hint or f"accepted form: {_CAMERA_FORM}",
+            hint=detail or f"accepted form: {_CAMERA_FORM}",
             place=place,
         ) from None
     return result

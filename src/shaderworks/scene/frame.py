@@ -112,7 +112,7 @@ def _default_light(camera: Camera) -> Light:
     right /= np.linalg.norm(right) or 1.0
     true_up = _cross(right, forward)
     position = eye + (right + true_up) * 0.6 * distance
-    return Light(position=tuple(float(v) for v in position))
+    return Light(position=(float(position[0]), float(position[1]), float(position[2])))
 
 
 # name -> (GLSL type, function of the frame's matrices)

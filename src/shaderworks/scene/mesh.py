@@ -27,6 +27,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
 import numpy as np
+from numpy.typing import ArrayLike
 
 from shaderworks.names import BUILTIN_MESHES, MESH_FORMATS
 
@@ -266,6 +267,7 @@ class Mesh:
         """The same mesh as a :class:`trimesh.Trimesh` (not processed: vertices stay split)."""
         import trimesh
 
+        visual: trimesh.visual.ColorVisuals | trimesh.visual.TextureVisuals
         if self.colors is not None:
             colors = np.clip(np.round(self.colors * 255), 0, 255).astype(np.uint8)
             visual = trimesh.visual.ColorVisuals(vertex_colors=colors)
@@ -306,7 +308,7 @@ def _vertex_array(
     return np.ascontiguousarray(arr, dtype=np.float32)
 
 
-def _normalize(vectors: np.ndarray, fallback: np.ndarray) -> np.ndarray:
+def _normalize(vectors: np.ndarray, fallback: ArrayLike) -> np.ndarray:
     """Unit vectors; rows that are zero or non-finite take ``fallback`` (normalised too)."""
     vectors = np.asarray(vectors, dtype=np.float64)
     length = np.linalg.norm(vectors, axis=-1, keepdims=True)
@@ -585,14 +587,14 @@ def _trimesh_parts(loaded: Any) -> list[_Part]:
             normals = np.asarray(normals, dtype=np.float64)
             if normals.shape != (n, 3):
                 normals = None
-        visual = geom.visual
+        visual = geom.visual  # a Trimesh's visual: TextureVisuals, ColorVisuals or None
         uvs = None
         colors = None
-        if getattr(visual, "kind", None) == "texture" and getattr(visual, "uv", None) is not None:
+        if isinstance(visual, trimesh.visual.TextureVisuals) and visual.uv is not None:
             uv = np.asarray(visual.uv, dtype=np.float64)
             if uv.ndim == 2 and uv.shape[0] == n and uv.shape[1] >= 2:
                 uvs = uv[:, :2]
-        elif getattr(visual, "kind", None) == "vertex":
+        elif isinstance(visual, trimesh.visual.ColorVisuals) and visual.kind == "vertex":
             vc = np.asarray(visual.vertex_colors, dtype=np.float64)
             if vc.shape == (n, 4):
                 colors = vc / 255.0

@@ -202,15 +202,18 @@ def cube(size: float = 2.0) -> Mesh:
         ((0, 0, -1), (-1, 0, 0), (0, 1, 0)),
     ]
     corners = np.array([(-1, -1), (1, -1), (1, 1), (-1, 1)], np.float64)
-    pos, nrm, uv, tris = [], [], [], []
-    for f, (n, u, v) in enumerate(faces_def):
-        n, u, v = (np.array(a, np.float64) for a in (n, u, v))
+    pos, nrm, uv = [], [], []
+    tris: list[tuple[int, int, int]] = []
+    for f, axes in enumerate(faces_def):
+        n, u, v = (np.array(a, np.float64) for a in axes)
         pos.append((n + corners[:, :1] * u + corners[:, 1:] * v) * half)
         nrm.append(np.tile(n, (4, 1)))
         uv.append((corners + 1.0) / 2.0)
         base = 4 * f
         tris += [(base, base + 1, base + 2), (base, base + 2, base + 3)]
-    return Mesh(np.concatenate(pos), np.concatenate(nrm), np.concatenate(uv), tris, name="cube")
+    return Mesh(
+        np.concatenate(pos), np.concatenate(nrm), np.concatenate(uv), np.array(tris), name="cube"
+    )
 
 
 def sphere(segments: int = 64, rings: int | None = None, radius: float = 1.0) -> Mesh:
