@@ -303,3 +303,41 @@ def test_the_gl_layer_reads_the_one_vocabulary() -> None:
     for name, mode in vocabulary.GL_MODES.items():
         assert getattr(moderngl, name.upper()) == mode, name
     assert set(draw._BLEND_FUNCTIONS) == set(vocabulary.BlendMode) - {vocabulary.BlendMode.NONE}
+
+
+def test_editing_the_main_file_in_place_is_seen(tmp_path: Path, gl) -> None:
+    main = tmp_path / "main.frag"
+    main.write_text("#version 330 core\nout vec4 c;\nvoid main() { c = vec4(0.25); }\n")
+    first = sw.render(fragment=main, size=(2, 2))
+    stamp = main.stat().st_mtime_ns
+    main.write_text("#version 330 core\nout vec4 c;\nvoid main() { c = vec4(0.75); }\n")
+    os.utime(main, ns=(stamp, stamp))  # same size, same time stamp
+    second = sw.render(fragment=main, size=(2, 2))
+    assert (first[0, 0, 0], second[0, 0, 0]) == pytest.approx((0.25, 0.75))
+
+
+def test_driver_extension_macros_decide_which_include_is_read(tmp_path: Path, gl) -> None:
+    if "GL_ARB_gpu_shader5" not in gl.extensions:
+        pytest.skip("the driver lacks GL_ARB_gpu_shader5")
+    (tmp_path / "color.glsl").write_text("vec4 shade() { return vec4(0.5); }\n")
+    fragment = (
+        "#version 330 core\n"
+        "#ifdef GL_ARB_gpu_shader5\n"  # defined by the driver without any #extension line
+        '#include "color.glsl"\n'
+        "#else\n"
+        '#include "missing.glsl"\n'
+        "#endif\n"
+        "out vec4 c;\nvoid main() { c = shade(); }\n"
+    )
+    image = sw.render(fragment=fragment, size=(2, 2), project_root=tmp_path)
+    assert image[0, 0, 0] == pytest.approx(0.5)
+
+
+def test_geometry_layout_check_ignores_inactive_code(gl) -> None:
+    geometry = (
+        "#version 330 core\nlayout(points) in;\n"
+        "#if 0\nlayout(points, max_vertices = 1) out;\n#endif\n"
+        "void main() { gl_Position = gl_in[0].gl_Position; EmitVertex(); }\n"
+    )
+    with pytest.raises(sw.GLSLError, match="max_vertices"):
+        sw.check(vertex=FLAT_VERT, geometry=geometry, fragment=WHITE_FRAG, primitive="points")

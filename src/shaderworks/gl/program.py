@@ -30,8 +30,8 @@ from shaderworks.glsl.diagnostics import (
     map_diagnostics,
     parse_log,
 )
+from shaderworks.glsl.preprocessor import active_code
 from shaderworks.glsl.source import (
-    STAGES,
     LineOrigin,
     Preprocessed,
     ShaderSource,
@@ -41,6 +41,7 @@ from shaderworks.glsl.source import (
     preprocess,
     stages_in,
 )
+from shaderworks.vocabulary import STAGES
 
 _MODERNGL_STAGE = {
     "vertex_shader": "vertex",
@@ -231,7 +232,8 @@ def _prepare_with_dependencies(
 ) -> tuple[dict[Stage, StageSource], tuple[Dependency, ...]]:
     """:func:`prepare_stages` plus the stat of every file the preprocessing read."""
     files: list[str] = []
-    stages = prepare_stages(request, files=files)
+    extensions = sorted(get_context().extensions)
+    stages = prepare_stages(request, files=files, extensions=extensions)
     seen: dict[str, Dependency] = {}
     for path in files:
         if path not in seen:
@@ -244,11 +246,13 @@ def prepare_stages(
     renamed: dict[str, str] | None = None,
     *,
     files: list[str] | None = None,
+    extensions: Sequence[str] = (),
 ) -> dict[Stage, StageSource]:
     """Preprocess and up-convert every stage; no GL needed (``convert-legacy`` uses this).
 
     ``files``, when given, receives the path of every file read (the stages' own files and
-    everything they include).
+    everything they include). ``extensions``: what the driver supports, so ``#ifdef
+    GL_ARB_...`` takes the branch the driver will.
     """
     renamed = {} if renamed is None else renamed
     given: dict[Stage, ShaderSource] = {}
@@ -272,14 +276,20 @@ def prepare_stages(
 
     defines = dict(request.defines)
     pre = {
-        stage: preprocess(src, stage=stage, defines=defines, project_root=request.project_root)
+        stage: preprocess(
+            src,
+            stage=stage,
+            defines=defines,
+            project_root=request.project_root,
+            extensions=extensions,
+        )
         for stage, src in given.items()
     }
     if files is not None:
         for stage, src in given.items():
             if src.path is not None:
                 files.append(str(src.path))
-            files.extend(_included_paths(pre[stage]))
+            files.extend(str(path) for path in pre[stage].paths)
     modern_versions = [
         p.version
         for p in pre.values()
@@ -312,21 +322,6 @@ def prepare_stages(
     return stages
 
 
-def _included_paths(pre: Preprocessed) -> list[str]:
-    """Absolute paths of the files a preprocessed stage included."""
-    paths = getattr(pre, "paths", None)
-    if paths is not None:
-        return [str(p) for p in paths]
-    library = library_root()
-    found = []
-    for name in pre.files[1:]:  # the first is the stage's own source
-        if name.startswith("<shaderworks/") and name.endswith(">"):
-            found.append(str((library / name[len("<shaderworks/") : -1]).resolve()))
-        else:
-            found.append(str(Path(name).resolve()))
-    return found
-
-
 _LAYOUT_OUT = re.compile(r"layout\s*\(([^)]*)\)\s*out\s*;")
 
 
@@ -335,9 +330,7 @@ def _check_geometry_layout(text: str, pre: Preprocessed, source: ShaderSource) -
 
     Drivers report a missing ``max_vertices`` only at link time, without a line; say where.
     """
-    from shaderworks.glsl.declarations import strip_comments
-
-    code = strip_comments(text)
+    code = active_code(text)  # comments and inactive #if blocks do not count
     layouts = list(_LAYOUT_OUT.finditer(code))
     if any("max_vertices" in m.group(1) for m in layouts):
         return
@@ -388,7 +381,7 @@ def check_geometry_budget(stage: StageSource, max_vertices: int) -> None:
     limit = max_geometry_output_components()
     if max_vertices * components <= limit:
         return
-    lines = stage.text.splitlines()
+    lines = active_code(stage.text).splitlines()
     line = next((i + 1 for i, text in enumerate(lines) if "max_vertices" in text), 0)
     origin = stage.origin(line) if line else None
     raise GLSLError(

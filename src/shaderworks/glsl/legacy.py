@@ -43,10 +43,17 @@ from typing import Literal
 
 from shaderworks.errors import GLSLError, did_you_mean
 from shaderworks.glsl.preprocessor import analyze, mask
-from shaderworks.names import PRIMITIVE_CLASS
+from shaderworks.vocabulary import (
+    GEOMETRY_INPUT_VERTICES,
+    GEOMETRY_OUTPUTS,
+    MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS,
+    PRIMITIVE_BY_GL_MODE,
+    PRIMITIVE_CLASS,
+    STAGES,
+    StageName,
+)
 
-Stage = Literal["vertex", "geometry", "fragment"]
-STAGES: tuple[Stage, ...] = ("vertex", "geometry", "fragment")
+Stage = StageName
 
 #: Injected uniforms (name -> GLSL type). The GL layer sets them like the fixed-function
 #: matrices: ``sw_ModelViewProjectionMatrix = sw_ProjectionMatrix * sw_ModelViewMatrix``
@@ -82,7 +89,7 @@ LEGACY_ATTRIBUTE_TYPES: dict[str, str] = {
 VARYINGS_BLOCK = "SW_LegacyVaryings"
 
 #: GL_MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS that every GL 3.2+ driver offers (llvmpipe: 1024).
-GEOMETRY_TOTAL_OUTPUT_COMPONENTS = 1024
+GEOMETRY_TOTAL_OUTPUT_COMPONENTS = MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS
 
 
 @dataclass
@@ -113,30 +120,12 @@ class ConvertedStage:
 # --------------------------------------------------------------------------------------
 # primitives
 
-_GL_ENUMS = {
-    0x0: "points",
-    0x1: "lines",
-    0x2: "line_loop",
-    0x3: "line_strip",
-    0x4: "triangles",
-    0x5: "triangle_strip",
-    0x6: "triangle_fan",
-    0xA: "lines_adjacency",
-    0xB: "line_strip_adjacency",
-    0xC: "triangles_adjacency",
-    0xD: "triangle_strip_adjacency",
-}
+_GL_ENUMS = PRIMITIVE_BY_GL_MODE
 _PRIMITIVE_ALIASES = {"point": "points", "line": "lines", "triangle": "triangles"}
 # The geometry shader input qualifier for each draw primitive.
 _INPUT_LAYOUT = PRIMITIVE_CLASS
-_VERTICES_IN = {
-    "points": 1,
-    "lines": 2,
-    "lines_adjacency": 4,
-    "triangles": 3,
-    "triangles_adjacency": 6,
-}
-_OUTPUT_LAYOUT = ("points", "line_strip", "triangle_strip")
+_VERTICES_IN = GEOMETRY_INPUT_VERTICES
+_OUTPUT_LAYOUT = GEOMETRY_OUTPUTS
 
 
 def normalize_primitive(name: str | int, role: Literal["input", "output"] | None = None) -> str:

@@ -10,11 +10,12 @@ from __future__ import annotations
 
 import os
 import re
+import time
+from collections import OrderedDict
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Literal
 
 from shaderworks.errors import GLSLError, InputError
 from shaderworks.glsl.preprocessor import (
@@ -30,14 +31,10 @@ from shaderworks.glsl.preprocessor import (
     version_of,
 )
 from shaderworks.glsl.tokens import COMMENT, Directive, Scanned, scan
+from shaderworks.vocabulary import STAGE_MACROS, StageName
 
-Stage = Literal["vertex", "geometry", "fragment"]
-STAGES: tuple[Stage, ...] = ("vertex", "geometry", "fragment")
-STAGE_DEFINES: dict[Stage, str] = {
-    "vertex": "VERTEX_SHADER",
-    "geometry": "GEOMETRY_SHADER",
-    "fragment": "FRAGMENT_SHADER",
-}
+Stage = StageName  # the vocabulary's stage names
+STAGE_DEFINES: Mapping[str, str] = STAGE_MACROS  # stage -> the macro defined while compiling it
 
 _LIBRARY_PREFIX = "shaderworks/"
 
@@ -71,13 +68,18 @@ def looks_like_path(value: str) -> bool:
     return not ("\n" in value or ";" in value or "{" in value)
 
 
-_FILE_CACHE: dict[str, tuple[float, int, ShaderSource]] = {}
+# path -> ((st_mtime_ns, st_size), source): the most recently read shader files
+_FILE_CACHE: OrderedDict[str, tuple[tuple[int, int], ShaderSource]] = OrderedDict()
+_FILE_CACHE_MAX = 256
+# A file modified this recently may change again within one timestamp tick: read it again.
+_RACY_NS = 3_000_000_000
 
 
 def load_source(value: str | os.PathLike[str], *, label: str = "shader") -> ShaderSource:
     """Accept a path or GLSL source text; read files, name inline text ``<label>``.
 
-    Files are re-read only when their modification time or size changes.
+    Files are re-read only when their modification time or size changes (and always
+    while they were modified in the last seconds, when a timestamp may not show an edit).
     """
     if isinstance(value, str) and value.startswith("<shaderworks/") and value.endswith(">"):
         library = library_root()
@@ -89,11 +91,14 @@ def load_source(value: str | os.PathLike[str], *, label: str = "shader") -> Shad
     if isinstance(value, os.PathLike) or (isinstance(value, str) and looks_like_path(value)):
         path = Path(value)
         key = os.fspath(path)
+        hit = None
         try:
             stat = os.stat(key)
             hit = _FILE_CACHE.get(key)
-            if hit is not None and hit[0] == stat.st_mtime and hit[1] == stat.st_size:
-                return hit[2]
+            fresh = time.time_ns() - stat.st_mtime_ns < _RACY_NS
+            if hit is not None and hit[0] == (stat.st_mtime_ns, stat.st_size) and not fresh:
+                _FILE_CACHE.move_to_end(key)
+                return hit[1]
         except OSError:
             stat = None
         if path.is_dir():
@@ -108,7 +113,12 @@ def load_source(value: str | os.PathLike[str], *, label: str = "shader") -> Shad
         except (OSError, UnicodeDecodeError) as exc:
             raise InputError(f"cannot read {label} file {path}: {exc}") from exc
         source = ShaderSource(text=text, name=str(path), path=path.resolve())
-        _FILE_CACHE[key] = (stat.st_mtime, stat.st_size, source)
+        if hit is not None and hit[1].text == text:
+            source = hit[1]  # unchanged: the same object keeps later cache keys cheap
+        _FILE_CACHE[key] = ((stat.st_mtime_ns, stat.st_size), source)
+        _FILE_CACHE.move_to_end(key)
+        while len(_FILE_CACHE) > _FILE_CACHE_MAX:
+            _FILE_CACHE.popitem(last=False)
         return source
     if not isinstance(value, str):
         raise InputError(f"{label} must be a path or GLSL text, got {type(value).__name__}")
@@ -124,6 +134,7 @@ class Preprocessed:
     version: int | None = None
     profile: str | None = None
     files: list[str] = field(default_factory=list)
+    paths: list[Path] = field(default_factory=list)  # resolved paths of the included files
 
     def origin(self, line: int) -> LineOrigin:
         """The (file, line) of 1-based output line ``line``, or None if injected or unknown."""
@@ -207,6 +218,7 @@ class _Expander:
         self.project_root = (project_root or main.folder).resolve()
         self.seen: set[Path] = set()
         self.files: list[str] = [main.name]
+        self.paths: list[Path] = []
         self.lines: list[str] = []
         self.origins: list[LineOrigin] = []
         self.macros = macros
@@ -360,6 +372,7 @@ class _Expander:
             )
         self.seen.add(resolved)
         self.files.append(display)
+        self.paths.append(resolved)
         try:
             included = resolved.read_text(encoding="utf-8")
         except UnicodeDecodeError as exc:
@@ -446,4 +459,5 @@ def preprocess(
         version=analysis.version,
         profile=analysis.profile,
         files=expander.files,
+        paths=expander.paths,
     )
