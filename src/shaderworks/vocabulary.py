@@ -105,6 +105,7 @@ PRIMITIVE_INPUTS: Mapping[str, tuple[int, str]] = MappingProxyType(
 PRIMITIVE_CLASS: Mapping[str, str] = MappingProxyType({p.name: p.gs_input for p in PRIMITIVE_TABLE})
 """Primitive -> what a geometry shader receives for it (its input layout qualifier)."""
 
+# functional Enum: members come from the table; mypy wants them spelled out (a literal list)
 Primitive = Enum(  # type: ignore[misc]
     "Primitive", [(p.name.upper(), p.name) for p in PRIMITIVE_TABLE], type=str
 )
@@ -191,6 +192,7 @@ COLOR_FORMATS: Mapping[str, ColorFormat] = MappingProxyType(
 left out on purpose: GL does not require them to be renderable."""
 DEFAULT_COLOR_FORMAT = "rgba32f"
 
+# functional Enum built from COLOR_FORMATS (mypy wants a literal member list)
 ColorFormatName = Enum(  # type: ignore[misc]
     "ColorFormatName", [(name.upper(), name) for name in COLOR_FORMATS], type=str
 )

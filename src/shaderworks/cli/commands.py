@@ -16,6 +16,7 @@ if TYPE_CHECKING:
     import numpy as np
 
     from shaderworks.scene.camera import Camera
+    from shaderworks.vocabulary import StageName
 
 DEFAULT_SIZE = (512, 512)
 
@@ -229,13 +230,14 @@ def cmd_doctor(args: argparse.Namespace) -> int:
     return 0
 
 
-def _guess_stage(path: Path, text: str) -> str:
+def _guess_stage(path: Path, text: str) -> StageName:
     suffix = path.suffix.lower()
-    for stage, suffixes in {
+    suffixes_of: dict[StageName, tuple[str, ...]] = {
         "vertex": (".vert", ".vs", ".vsh"),
         "geometry": (".geom", ".gs", ".gsh"),
         "fragment": (".frag", ".fs", ".fsh"),
-    }.items():
+    }
+    for stage, suffixes in suffixes_of.items():
         if suffix in suffixes:
             return stage
     if "EmitVertex" in text or "gl_PositionIn" in text:
@@ -250,16 +252,17 @@ def cmd_convert_legacy(args: argparse.Namespace) -> int:
     from shaderworks.glsl.source import load_source, preprocess
 
     source = load_source(args.file, label="shader")
-    stage = args.stage or _guess_stage(Path(args.file), source.text)
+    # argparse limits --stage to vocabulary.STAGES
+    stage: StageName = args.stage or _guess_stage(Path(args.file), source.text)
     pre = preprocess(source, project_root=source.folder)
     converted = legacy.convert_program(
-        {stage: pre.text},  # type: ignore[dict-item]
+        {stage: pre.text},
         input_primitive=args.primitive,
         output_primitive=args.output_primitive,
         max_vertices=args.max_vertices,
-        source_name={stage: source.name},  # type: ignore[dict-item]
+        source_name={stage: source.name},
     )
-    sys.stdout.write(converted[stage].text)  # type: ignore[index]
+    sys.stdout.write(converted[stage].text)
     return 0
 
 

@@ -9,6 +9,7 @@ import argparse
 import sys
 import warnings
 from collections.abc import Sequence
+from typing import Any, NoReturn
 
 from shaderworks import vocabulary
 from shaderworks.errors import InputError, ShaderworksError
@@ -30,11 +31,11 @@ class _Parser(argparse.ArgumentParser):
     """argparse that reports bad usage like every other user error (exit 2, one message),
     and shows each option's default in --help."""
 
-    def __init__(self, *args: object, **kwargs: object) -> None:
+    def __init__(self, *args: Any, **kwargs: Any) -> None:  # Any: argparse's own parameters
         kwargs.setdefault("formatter_class", _HelpFormatter)
-        super().__init__(*args, **kwargs)  # type: ignore[arg-type]
+        super().__init__(*args, **kwargs)
 
-    def error(self, message: str) -> None:  # type: ignore[override]
+    def error(self, message: str) -> NoReturn:
         raise InputError(f"{self.prog}: {message}", hint=f"see `{self.prog} --help`")
 
 

@@ -308,8 +308,10 @@ class FrameWriter:
             self._fail_from_worker()
 
     def _fail_from_worker(self) -> None:
+        """Re-raise the worker's failure (once), if it had one."""
         error, self._worker_error = self._worker_error, None
-        raise error  # type: ignore[misc]
+        if error is not None:
+            raise error
 
     def _stop_worker(self) -> None:
         if self._worker is not None:

@@ -48,13 +48,18 @@ def check_fractal_options(octaves: object, lacunarity: object, persistence: obje
         raise InputError(
             f"octaves must be between 1 and {MAX_OCTAVES}, got {octaves}", place="octaves"
         )
-    for name, value in (("lacunarity", lacunarity), ("persistence", persistence)):
-        if not isinstance(value, int | float | np.floating) or not np.isfinite(value):
-            raise InputError(f"{name} must be a number, got {value!r}", place=name)
-    if not float(lacunarity) > 0:  # type: ignore[arg-type]
+    lacunarity_value = _finite_number("lacunarity", lacunarity)
+    persistence_value = _finite_number("persistence", persistence)
+    if not lacunarity_value > 0:
         raise InputError(f"lacunarity must be above 0, got {lacunarity}", place="lacunarity")
-    if not float(persistence) > 0:  # type: ignore[arg-type]
+    if not persistence_value > 0:
         raise InputError(f"persistence must be above 0, got {persistence}", place="persistence")
+
+
+def _finite_number(name: str, value: object) -> float:
+    if not isinstance(value, int | float | np.floating) or not np.isfinite(value):
+        raise InputError(f"{name} must be a number, got {value!r}", place=name)
+    return float(value)
 
 
 def _tileable(options: dict[str, Any], kind: str, lacunarity: float) -> tuple[int, ...] | None:

@@ -154,6 +154,7 @@ def _run(
             _STATE,
             matrices=None,
             uniforms=dict(uniforms),
+            # moderngl textures from data_texture; noise/ may not import moderngl to say so
             textures=dict(textures or {}),  # type: ignore[arg-type]
             place="uniforms",
         )

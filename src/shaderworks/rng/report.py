@@ -277,33 +277,31 @@ def _battery_table(reports: Sequence[GeneratorReport]) -> str:
 
 
 def _dieharder_table(reports: Sequence[GeneratorReport]) -> str:
-    done = [r for r in reports if r.dieharder is not None]
+    done = [(r, r.dieharder) for r in reports if r.dieharder is not None]
     if not done:
         return ""
     names: list[str] = []
-    for r in done:
-        for row in r.dieharder.rows:  # type: ignore[union-attr]
+    for _, result in done:
+        for row in result.rows:
             if row.test not in names:
                 names.append(row.test)
     head = '<tr><th class="l">generator</th>' + "".join(f"<th>{_e(n)}</th>" for n in names)
     head += "<th>passed / weak / failed</th></tr>"
     rows = []
-    for r in done:
-        assert r.dieharder is not None
+    for r, result in done:
         cells = []
         for name in names:
-            found = [row for row in r.dieharder.rows if row.test == name]
+            found = [row for row in result.rows if row.test == name]
             if not found:
                 cells.append("<td></td>")
                 continue
             worst = max(found, key=lambda x: ("PASSED", "WEAK", "FAILED").index(x.assessment))
             ps = " ".join(f"{x.p_value:.3g}" for x in found)
             cells.append(f'<td class="{worst.assessment}">{ps}</td>')
-        c = r.dieharder.counts()
-        errors = f' <span class="small">{_e("; ".join(r.dieharder.errors))}</span>'
+        c = result.counts()
+        errors = f' <span class="small">{_e("; ".join(result.errors))}</span>'
         cells.append(
-            f"<td>{c['PASSED']} / {c['WEAK']} / {c['FAILED']}"
-            f"{errors if r.dieharder.errors else ''}</td>"
+            f"<td>{c['PASSED']} / {c['WEAK']} / {c['FAILED']}{errors if result.errors else ''}</td>"
         )
         rows.append(f'<tr><td class="l">{_e(r.name)}</td>{"".join(cells)}</tr>')
     return (

@@ -39,11 +39,12 @@ _CAMERA_MATRICES: dict[tuple[Camera, float], tuple[np.ndarray, np.ndarray]] = {}
 
 def camera_matrices(camera: Camera, aspect: float) -> tuple[np.ndarray, np.ndarray]:
     """(view, projection) in float64, remembered: render loops reuse one camera."""
-    key = (camera, aspect)
+    key: tuple[Camera, float] | None = (camera, aspect)
+    hit: tuple[np.ndarray, np.ndarray] | None
     try:
-        hit = _CAMERA_MATRICES.get(key)
+        hit = _CAMERA_MATRICES.get((camera, aspect))
     except TypeError:  # a camera built with lists is not hashable: just compute
-        key, hit = None, None  # type: ignore[assignment]
+        key, hit = None, None
     if hit is None:
         hit = (
             np.asarray(camera.view_matrix(), dtype=np.float64),
