@@ -305,7 +305,7 @@ def prepare_stages(
             output_primitive=request.output_primitive,
             max_vertices=request.max_vertices,
             target_version=target,
-            source_name=tokens,  # type: ignore[arg-type]
+            source_name=tokens,
         )
     except GLSLError as exc:
         raise _remap_place(exc, tokens, pre, given) from None

@@ -944,6 +944,11 @@ def _rename_reserved(editor: _Editor, src: _Source) -> dict[str, str]:
     return renamed
 
 
+def _member_of_input(member: str) -> Callable[[str], str]:
+    """The rewrite of legacy ``gl_<member>In[i]`` to the converter's input block."""
+    return lambda index: f"sw_in[{index}].{member}"
+
+
 def _convert_body(src: _Source, vertices_in: str | None) -> tuple[str, dict[str, str], list[str]]:
     """Rewrite the code of a legacy stage; same number of lines as the input.
 
@@ -989,7 +994,7 @@ def _convert_body(src: _Source, vertices_in: str | None) -> tuple[str, dict[str,
         )
         for member in _MEMBERS:
             name = f"gl_{member}In"
-            ed.sub_indexed(name, lambda i, m=member: f"sw_in[{i}].{m}", bare(name))
+            ed.sub_indexed(name, _member_of_input(member), bare(name))
         if vertices_in is not None:
             ed.sub(_word("gl_VerticesIn"), "sw_VerticesIn")
     if stage in ("vertex", "geometry"):

@@ -163,7 +163,8 @@ def _take_args(
 
 def expand(tokens: Iterable[Token], macros: Mapping[str, Macro], place: str) -> list[Token]:
     """Macro-expand ``#if`` tokens; ``defined X`` becomes 1/0, unknown names 0."""
-    work: list[tuple[Token, frozenset[str]]] = [(t, frozenset()) for t in tokens][::-1]
+    nothing_hidden: frozenset[str] = frozenset()
+    work: list[tuple[Token, frozenset[str]]] = [(t, nothing_hidden) for t in tokens][::-1]
     out: list[Token] = []
     steps = 0
     while work:

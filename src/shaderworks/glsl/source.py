@@ -31,7 +31,7 @@ from shaderworks.glsl.preprocessor import (
     version_of,
 )
 from shaderworks.glsl.tokens import COMMENT, Directive, Scanned, scan
-from shaderworks.vocabulary import STAGE_MACROS, StageName
+from shaderworks.vocabulary import STAGE_MACROS, STAGES, StageName
 
 Stage = StageName  # the vocabulary's stage names
 STAGE_DEFINES: Mapping[str, str] = STAGE_MACROS  # stage -> the macro defined while compiling it
@@ -155,7 +155,8 @@ def stages_in(
     fragment stage) provide nothing. Includes are not followed.
     """
     found: set[Stage] = set()
-    for stage, define in STAGE_DEFINES.items():
+    for stage in STAGES:
+        define = STAGE_DEFINES[stage]
         analysis = analyze(text, defines={**(defines or {}), define: ""}, name=name)
         if define in analysis.taken:
             found.add(stage)
@@ -362,11 +363,15 @@ class _Expander:
             return  # each file once
         display = self.display_name(resolved)
         if len(frames) >= MAX_INCLUDE_DEPTH:
-            names = [_short(f.name) for f in frames] + [_short(display)]
-            shown = names if len(names) <= 8 else [*names[:3], "...", *names[-3:]]
+            chain_names = [_short(f.name) for f in frames] + [_short(display)]
+            shown = (
+                chain_names
+                if len(chain_names) <= 8
+                else [*chain_names[:3], "...", *chain_names[-3:]]
+            )
             raise GLSLError(
                 f"#include nests deeper than {MAX_INCLUDE_DEPTH} files "
-                f"({len(names)} files: {' -> '.join(shown)})",
+                f"({len(chain_names)} files: {' -> '.join(shown)})",
                 place=place,
                 hint="include the shared files from one place instead of chaining them",
             )

@@ -471,12 +471,13 @@ class ProjectRunner:
 def resize_project(project: Project, size: tuple[int, int]) -> Project:
     """The same project at another output size (targets that follow the screen follow it)."""
     old = project.size
+    new_size = (int(size[0]), int(size[1]))
     targets = {}
     for name, target in project.targets.items():
         if target.size == old and not target.cube:  # a cube keeps its square faces
-            target = replace(target, size=tuple(size))
+            target = replace(target, size=new_size)
         targets[name] = target
-    return replace(project, size=tuple(size), targets=targets)
+    return replace(project, size=new_size, targets=targets)
 
 
 def render_project(path: str | os.PathLike[str], *, frame: int = 0, **options: object) -> Image:
