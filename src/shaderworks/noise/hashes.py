@@ -7,6 +7,7 @@ here returns the same integers as its GLSL namesake for the same input.
 from __future__ import annotations
 
 import numpy as np
+import numpy.typing as npt
 
 U32 = np.uint32
 _GOLDEN = U32(0x9E3779B9)
@@ -14,7 +15,7 @@ _LCG_A = U32(1664525)
 _LCG_C = U32(1013904223)
 
 
-def _u32(value: np.ndarray | int) -> np.ndarray:
+def _u32(value: np.ndarray | int) -> npt.NDArray[np.uint32]:
     return np.asarray(value).astype(U32, copy=False)
 
 
@@ -28,58 +29,60 @@ def pcg(v: np.ndarray) -> np.ndarray:
 
 def pcg2d(x: np.ndarray, y: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     """2D -> 2D hash (Jarzynski & Olano 2020)."""
+    # The state is in fresh uint32 locals vx, vy (GLSL's v.x, v.y) in pcg2d/3d/4d: rebinding
+    # the np.ndarray parameters makes NumPy's stubs lose the dtype (mypy on Python 3.11+).
     with np.errstate(over="ignore"):
-        x = _u32(x) * _LCG_A + _LCG_C
-        y = _u32(y) * _LCG_A + _LCG_C
-        x = x + y * _LCG_A
-        y = y + x * _LCG_A
-        x = x ^ (x >> U32(16))
-        y = y ^ (y >> U32(16))
-        x = x + y * _LCG_A
-        y = y + x * _LCG_A
-        x = x ^ (x >> U32(16))
-        y = y ^ (y >> U32(16))
-        return x, y
+        vx = _u32(x) * _LCG_A + _LCG_C
+        vy = _u32(y) * _LCG_A + _LCG_C
+        vx = vx + vy * _LCG_A
+        vy = vy + vx * _LCG_A
+        vx = vx ^ (vx >> U32(16))
+        vy = vy ^ (vy >> U32(16))
+        vx = vx + vy * _LCG_A
+        vy = vy + vx * _LCG_A
+        vx = vx ^ (vx >> U32(16))
+        vy = vy ^ (vy >> U32(16))
+        return vx, vy
 
 
 def pcg3d(x: np.ndarray, y: np.ndarray, z: np.ndarray) -> tuple[np.ndarray, ...]:
     """3D -> 3D hash (Jarzynski & Olano 2020)."""
     with np.errstate(over="ignore"):
-        x = _u32(x) * _LCG_A + _LCG_C
-        y = _u32(y) * _LCG_A + _LCG_C
-        z = _u32(z) * _LCG_A + _LCG_C
-        x = x + y * z
-        y = y + z * x
-        z = z + x * y
-        x = x ^ (x >> U32(16))
-        y = y ^ (y >> U32(16))
-        z = z ^ (z >> U32(16))
-        x = x + y * z
-        y = y + z * x
-        z = z + x * y
-        return x, y, z
+        vx = _u32(x) * _LCG_A + _LCG_C
+        vy = _u32(y) * _LCG_A + _LCG_C
+        vz = _u32(z) * _LCG_A + _LCG_C
+        vx = vx + vy * vz
+        vy = vy + vz * vx
+        vz = vz + vx * vy
+        vx = vx ^ (vx >> U32(16))
+        vy = vy ^ (vy >> U32(16))
+        vz = vz ^ (vz >> U32(16))
+        vx = vx + vy * vz
+        vy = vy + vz * vx
+        vz = vz + vx * vy
+        return vx, vy, vz
 
 
 def pcg4d(x: np.ndarray, y: np.ndarray, z: np.ndarray, w: np.ndarray) -> tuple[np.ndarray, ...]:
     """4D -> 4D hash (Jarzynski & Olano 2020)."""
     with np.errstate(over="ignore"):
-        x = _u32(x) * _LCG_A + _LCG_C
-        y = _u32(y) * _LCG_A + _LCG_C
-        z = _u32(z) * _LCG_A + _LCG_C
-        w = _u32(w) * _LCG_A + _LCG_C
-        x = x + y * w
-        y = y + z * x
-        z = z + x * y
-        w = w + y * z
-        x = x ^ (x >> U32(16))
-        y = y ^ (y >> U32(16))
-        z = z ^ (z >> U32(16))
-        w = w ^ (w >> U32(16))
-        x = x + y * w
-        y = y + z * x
-        z = z + x * y
-        w = w + y * z
-        return x, y, z, w
+        vx = _u32(x) * _LCG_A + _LCG_C
+        vy = _u32(y) * _LCG_A + _LCG_C
+        vz = _u32(z) * _LCG_A + _LCG_C
+        vw = _u32(w) * _LCG_A + _LCG_C
+        vx = vx + vy * vw
+        vy = vy + vz * vx
+        vz = vz + vx * vy
+        vw = vw + vy * vz
+        vx = vx ^ (vx >> U32(16))
+        vy = vy ^ (vy >> U32(16))
+        vz = vz ^ (vz >> U32(16))
+        vw = vw ^ (vw >> U32(16))
+        vx = vx + vy * vw
+        vy = vy + vz * vx
+        vz = vz + vx * vy
+        vw = vw + vy * vz
+        return vx, vy, vz, vw
 
 
 def hash_to_float(h: np.ndarray) -> np.ndarray:

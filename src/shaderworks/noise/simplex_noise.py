@@ -414,7 +414,8 @@ def _block_periodic3(
         offsets.append([xc - wc for xc, wc in zip(x0, world, strict=True)])
     offsets.append([c - half for c in x0])
     corners = []
-    for shift in ([F32(0.0)] * 3, *worlds, [half] * 3):
+    shifts: list[Sequence[np.ndarray | np.float32]] = [[F32(0.0)] * 3, *worlds, [half] * 3]
+    for shift in shifts:
         # the corner in world space (multiples of 1/2), wrapped per axis, skewed to its cell
         cx, cy, cz = (_wrap(v + o, p, F32(0.25)) for v, o, p in zip(v0, shift, period, strict=True))
         corners.append([_cell_u32(cc, seed_mix) for cc in (cy + cz, cx + cz, cx + cy)])

@@ -28,6 +28,7 @@ import functools
 from abc import ABC, abstractmethod
 from collections.abc import Callable
 from dataclasses import dataclass
+from typing import overload
 
 import numpy as np
 
@@ -296,6 +297,14 @@ class AppleRand(LCG):
 # -- xorshift32 ---------------------------------------------------------------------------
 
 
+@overload
+def _xorshift_step(y: int) -> int: ...
+
+
+@overload
+def _xorshift_step(y: np.ndarray) -> np.ndarray: ...
+
+
 def _xorshift_step(y: np.ndarray | int) -> np.ndarray | int:
     """Marsaglia's xorshift32 with shifts (13, 17, 5) on a uint32 array or a Python int."""
     if isinstance(y, int):
@@ -303,9 +312,9 @@ def _xorshift_step(y: np.ndarray | int) -> np.ndarray | int:
         y ^= y >> 17
         y ^= (y << 5) & 0xFFFFFFFF
         return y
-    y = y ^ (y << np.uint32(13))
-    y = y ^ (y >> np.uint32(17))
-    return y ^ (y << np.uint32(5))
+    a: np.ndarray = y ^ (y << np.uint32(13))
+    a = a ^ (a >> np.uint32(17))
+    return a ^ (a << np.uint32(5))
 
 
 @functools.lru_cache(maxsize=1)
