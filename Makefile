@@ -23,6 +23,8 @@ demo: $(STAMP)
 test: $(STAMP)
 	@$(VENV)/bin/ruff check src tests benchmarks
 	@$(VENV)/bin/ruff format --check src tests benchmarks
+	@$(VENV)/bin/mypy
+	@$(VENV)/bin/mypy --python-version 3.11  # numpy's stubs type far more on 3.11+
 	@$(PY) -m pytest -q $(PYTEST_ARGS)
 
 format: $(STAMP)

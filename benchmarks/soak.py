@@ -51,8 +51,10 @@ def main() -> None:
         verdict = "ok" if result.growth <= TARGET_MB * 1e6 else f"OVER {TARGET_MB} MB"
         print(result.line(), verdict)
     for name, stats in sw.gl_session().stats().items():
-        print(f"  cache {name:<16} {stats.items:>4} items  {stats.bytes / 2**20:8.1f} MiB  "
-              f"hits {stats.hits}  misses {stats.misses}  evictions {stats.evictions}")
+        print(
+            f"  cache {name:<16} {stats.items:>4} items  {stats.bytes / 2**20:8.1f} MiB  "
+            f"hits {stats.hits}  misses {stats.misses}  evictions {stats.evictions}"
+        )
 
 
 if __name__ == "__main__":
