@@ -175,15 +175,24 @@ def test_mp4_has_every_frame_and_pads_odd_sizes(tmp_path: Path) -> None:
 
 def test_sequence_folder(tmp_path: Path) -> None:
     folder = tmp_path / "frames"
-    folder.mkdir()
-    (folder / "frame_0005.png").write_bytes(b"stale")  # from an older, longer render
+    with FrameWriter(folder, count=6) as out:  # an older, longer render
+        for frame in _frames(6):
+            out.append(frame)
+    (folder / "frame_0042.png").write_bytes(b"mine")  # the user's own, never written by us
     (folder / "notes.txt").write_text("keep me")
     with FrameWriter(folder, count=3) as out:
         for frame in _frames(3):
             out.append(frame)
     assert out.close() == folder
-    names = sorted(p.name for p in folder.iterdir())
-    assert names == ["frame_0000.png", "frame_0001.png", "frame_0002.png", "notes.txt"]
+    names = sorted(p.name for p in folder.iterdir() if p.name != writers.MANIFEST_NAME)
+    assert names == [
+        "frame_0000.png",
+        "frame_0001.png",
+        "frame_0002.png",
+        "frame_0042.png",
+        "notes.txt",
+    ]
+    assert (folder / "frame_0042.png").read_bytes() == b"mine"
     np.testing.assert_allclose(read_image(folder / "frame_0002.png")[0, 0, 0], 1.0)
 
 
@@ -192,6 +201,7 @@ def test_sequence_pattern_and_wide_numbering(tmp_path: Path) -> None:
         for frame in _frames(2):
             out.append(frame)
     assert sorted(p.name for p in (tmp_path / "seq").iterdir()) == [
+        writers.MANIFEST_NAME,
         "beauty_000_lin.exr",
         "beauty_001_lin.exr",
     ]
@@ -306,7 +316,8 @@ def test_finished_outputs_leave_no_temporary_files(tmp_path: Path) -> None:
 def test_load_texture_image_modes(tmp_path: Path) -> None:
     Image.fromarray(np.full((3, 4), 51, dtype=np.uint8), "L").save(tmp_path / "g.png")
     grey = load_texture_image(tmp_path / "g.png")
-    assert grey.shape == (3, 4, 1) and grey.dtype == np.float32
+    # grey is shown as grey: copied to R, G and B (one channel would sample as red)
+    assert grey.shape == (3, 4, 3) and grey.dtype == np.float32
     np.testing.assert_allclose(grey, 0.2)
     Image.fromarray(np.zeros((3, 4, 3), dtype=np.uint8)).save(tmp_path / "c.jpg")
     assert load_texture_image(tmp_path / "c.jpg").shape == (3, 4, 3)
@@ -322,7 +333,7 @@ def test_load_texture_npy_and_exr(tmp_path: Path) -> None:
     y = np.arange(6, dtype=np.float16).reshape(2, 3)
     OpenEXR.File({"type": OpenEXR.scanlineimage}, {"Y": y}).write(str(tmp_path / "y.exr"))
     lum = load_texture_image(tmp_path / "y.exr")
-    assert lum.shape == (2, 3, 1) and lum.dtype == np.float32 and lum[1, 2, 0] == 5
+    assert lum.shape == (2, 3, 3) and lum.dtype == np.float32 and (lum[1, 2] == 5).all()
 
 
 def test_load_texture_volume(tmp_path: Path) -> None:

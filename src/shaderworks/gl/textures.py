@@ -1,18 +1,25 @@
-"""Textures: 2D from images or arrays, 3D from arrays, cube maps from six faces or a panorama."""
+"""Textures: 2D from images or arrays, 3D from arrays, cube maps from six faces or a panorama.
+
+Every texture is checked against the driver's size limits before it is made
+(``GL_MAX_TEXTURE_SIZE``, ``GL_MAX_3D_TEXTURE_SIZE``, ``GL_MAX_CUBE_MAP_TEXTURE_SIZE``):
+GL would accept a larger one and sample it as black. :func:`texture_for_sampler` turns a
+file given to a sampler uniform into the texture its GLSL type samples.
+"""
 
 from __future__ import annotations
 
 import os
-from collections.abc import Sequence
+import warnings
+from collections.abc import Callable, Sequence
 from pathlib import Path
 
 import moderngl
 import numpy as np
 
-from shaderworks.errors import InputError
-from shaderworks.gl.context import get_context
+from shaderworks.errors import InputError, UniformError
+from shaderworks.gl.context import capabilities, get_context
 from shaderworks.gl.session import session
-from shaderworks.io.images import load_texture_image
+from shaderworks.io.images import load_cube_faces, load_texture_image, load_texture_volume
 from shaderworks.vocabulary import CUBE_FACES, TEXTURE_WRAPS, TextureFilter
 
 # The GL (min, mag) filters of each vocabulary TextureFilter.
@@ -32,6 +39,38 @@ def _as_float(array: np.ndarray, place: str) -> np.ndarray:
     if not np.isfinite(data).all():
         raise InputError(f"{place}: texture data contains NaN or infinity")
     return data
+
+
+def texture_size_limit(name: str) -> int | None:
+    """The driver's limit ``name`` (``"GL_MAX_TEXTURE_SIZE"`` and friends), None if unknown."""
+    value = capabilities().limits.get(name)
+    if value is None:  # not in the capabilities table (the cube-map limit): ask the context
+        value = get_context().info.get(name)
+    return int(value) if isinstance(value, int) else None
+
+
+def check_texture_size(size: Sequence[int], place: str, *, kind: str = "2d") -> None:
+    """Refuse a texture of ``size`` (width, height[, depth]) over the driver's limit.
+
+    ``kind``: ``"2d"``, ``"3d"`` or ``"cube"`` (the size of one face). GL itself would make
+    such a texture incomplete, and sampling it gives black without a word.
+    """
+    limit_name = {
+        "2d": "GL_MAX_TEXTURE_SIZE",
+        "3d": "GL_MAX_3D_TEXTURE_SIZE",
+        "cube": "GL_MAX_CUBE_MAP_TEXTURE_SIZE",
+    }[kind]
+    limit = texture_size_limit(limit_name)
+    if limit is None or max(size) <= limit:
+        return
+    shown = "x".join(str(int(n)) for n in size)
+    what = {"2d": "texture", "3d": "3D texture", "cube": "cube-map face"}[kind]
+    raise InputError(
+        f"the {what} is {shown} texels, larger than this driver's {limit_name} = {limit} "
+        "(a larger texture would sample as black)",
+        place=place,
+        hint=f"scale it down to at most {limit} texels a side",
+    )
 
 
 def _setup(texture: moderngl.Texture | moderngl.Texture3D, filter: str, wrap: str) -> None:
@@ -58,6 +97,7 @@ def texture_2d(
     if data.ndim != 3 or not 1 <= data.shape[2] <= 4:
         raise InputError(f"{place}: expected an (H, W, C) array with C in 1..4, got {data.shape}")
     height, width, components = data.shape
+    check_texture_size((width, height), place)
     # GL's first row is the bottom one: flip so texture(uv) with v up shows the image upright.
     flipped = np.ascontiguousarray(data[::-1])
     texture = get_context().texture((width, height), components, flipped.tobytes(), dtype="f4")
@@ -89,6 +129,7 @@ def texture_3d(
             f"{place}: expected a (D, H, W, C) array for a 3D texture, got {data.shape}"
         )
     depth, height, width, components = data.shape
+    check_texture_size((width, height, depth), place, kind="3d")
     texture = get_context().texture3d(
         (width, height, depth), components, data.tobytes(), dtype="f4"
     )
@@ -108,6 +149,7 @@ def texture_cube(
     if shape[0] != shape[1] or any(a.shape != shape for a in arrays):
         raise InputError(f"{place}: cube faces must be square and of one size, got {shape}")
     components = shape[2]
+    check_texture_size((shape[1], shape[0]), place, kind="cube")
     # Cube map faces are stored with row 0 at the top in GL's cube-map convention.
     data = b"".join(np.ascontiguousarray(a).tobytes() for a in arrays)
     texture = get_context().texture_cube((shape[1], shape[0]), components, data, dtype="f4")
@@ -149,6 +191,107 @@ def cube_faces_from_equirect(panorama: np.ndarray, size: int | None = None) -> l
         vi = np.clip(v.astype(int), 0, height - 1)
         faces.append(pano[vi, ui])
     return faces
+
+
+# GLSL sampler types a file can feed, and the kind of texture each one samples.
+_FILE_SAMPLERS = {"sampler2D": "2d", "sampler3D": "3d", "samplerCube": "cube"}
+
+
+def texture_for_sampler(
+    path: str | os.PathLike[str],
+    glsl_type: str,
+    *,
+    filter: str = "linear",
+    wrap: str = "repeat",
+    place: str | None = None,
+) -> moderngl.Texture | moderngl.Texture3D | moderngl.TextureCube:
+    """The texture a sampler uniform of type ``glsl_type`` samples when given a file.
+
+    * ``sampler2D``: the image (or ``.npy``) as a 2D texture (:func:`texture_from_file`);
+    * ``samplerCube``: an equirectangular panorama image (twice as wide as tall) resampled
+      into six faces, or a ``.npy`` of shape (6, S, S[, C]) holding the faces in GL order
+      +x, -x, +y, -y, +z, -z (row 0 at the top of each face);
+    * ``sampler3D``: a ``.npy`` volume (D, H, W[, C]).
+
+    Cube maps and volumes are cached like 2D textures (until the file changes). Other
+    sampler types (integer, shadow, array, 1D, buffer samplers) cannot be fed from a file:
+    :class:`~shaderworks.errors.UniformError` says so. ``place`` names the uniform's
+    origin in messages (``--set``, a project key).
+    """
+    kind = _FILE_SAMPLERS.get(glsl_type)
+    file = Path(path)
+    where = place or str(file)
+    if kind is None:
+        raise UniformError(
+            f"a file ({file}) cannot feed a uniform of type {glsl_type}: only "
+            + ", ".join(_FILE_SAMPLERS)
+            + " uniforms load files",
+            place=where,
+            hint="declare the uniform as sampler2D (an image), samplerCube (a panorama) or "
+            "sampler3D (a .npy volume), or bind a texture made in Python",
+        )
+    if kind == "2d":
+        return texture_from_file(file, filter=filter, wrap=wrap)
+    if kind == "3d":
+        if file.suffix.lower() != ".npy":
+            raise InputError(
+                f"a sampler3D uniform takes a .npy volume of shape (D, H, W[, C]), not "
+                f"{file.suffix or 'a file without suffix'!r}",
+                place=where,
+                hint="stack the slices with numpy and save them with np.save(path, volume)",
+            )
+        return _cached_file_texture(
+            file,
+            ("3d", filter, wrap),
+            lambda: texture_3d(
+                load_texture_volume(file), filter=filter, wrap=wrap, place=str(file)
+            ),
+        )
+    return _cached_file_texture(
+        file, ("cube", filter), lambda: _cube_from_file(file, filter=filter)
+    )
+
+
+def _cube_from_file(file: Path, *, filter: str) -> moderngl.TextureCube:
+    """A cube map from a (6, S, S[, C]) ``.npy`` of faces or from a panorama image."""
+    if file.suffix.lower() == ".npy":
+        return texture_cube(list(load_cube_faces(file)), filter=filter, place=str(file))
+    panorama = load_texture_image(file)
+    height, width = panorama.shape[:2]
+    if abs(width - 2 * height) > max(1, 0.02 * width):
+        warnings.warn(
+            f"{file}: a samplerCube file is read as an equirectangular panorama, twice as "
+            f"wide as tall; this one is {width}x{height}, so the cube map is distorted",
+            stacklevel=3,
+        )
+    size = max(8, height // 2)
+    check_texture_size((size, size), str(file), kind="cube")
+    return texture_cube(cube_faces_from_equirect(panorama, size), filter=filter, place=str(file))
+
+
+def _cached_file_texture(
+    file: Path,
+    options: tuple[str, ...],
+    build: Callable[[], moderngl.Texture3D | moderngl.TextureCube],
+) -> moderngl.Texture3D | moderngl.TextureCube:
+    """``build()``, cached in the session's ``textures`` by path and options until the file's
+    modification time or size changes (as :func:`texture_from_file` does for 2D)."""
+    try:
+        info = file.stat()
+    except OSError:
+        return build()  # the loader says what is wrong with the path
+    key = ("file", str(file.resolve()), *options)
+    cache = session().textures
+    hit = cache.get(key)
+    if hit is not None and hit[0] == (info.st_mtime_ns, info.st_size):
+        return hit[1]  # type: ignore[no-any-return]
+    texture = build()
+    texels = 6 * texture.size[0] * texture.size[1]
+    if isinstance(texture, moderngl.Texture3D):
+        texels = texture.size[0] * texture.size[1] * texture.size[2]
+    nbytes = texels * texture.components * 4
+    cache.put(key, ((info.st_mtime_ns, info.st_size), texture), nbytes)
+    return texture
 
 
 def texture_from_file(
