@@ -492,7 +492,7 @@ def test_render_sequence_folder(ws: Path, capsys) -> None:
         capsys, "render", "-f", "time.frag", "--size", "16x8", "--frames", "3", "-o", "frames"
     )
     assert code == 0, err
-    names = sorted(p.name for p in (ws / "frames").iterdir())
+    names = sorted(p.name for p in (ws / "frames").iterdir() if not p.name.startswith("."))
     assert names == ["frame_0000.png", "frame_0001.png", "frame_0002.png"]
     reds = [read_image(ws / "frames" / n)[0, 0, 0] for n in names]
     np.testing.assert_allclose(reds, [0.0, 1 / 3, 2 / 3], atol=1 / 255)  # Time = i / 30

@@ -21,20 +21,35 @@ Every write is atomic. Data goes to a hidden temporary file in the destination
 folder and is moved over the destination with :func:`os.replace` only once it is
 complete, so an interrupted render never leaves a half-written file and never
 destroys the previous output. Sequences are staged in a hidden sub-folder and moved
-into place frame by frame when the writer is closed; frames of the same pattern left
-over from an earlier, longer run are then removed so the folder holds one sequence.
+into place frame by frame when the writer is closed. A sequence folder keeps a small
+hidden manifest (``.shaderworks-frames.json``) of the frames the tool wrote there: when
+a shorter render replaces a longer one, only frames that an earlier render wrote (and
+nobody changed since) are removed; files of the user's own are never touched.
 Missing parent folders are created.
+
+Temporary files and folders are named ``.shaderworks.tmp-<pid>-<host>-<random>...``. A
+process killed outright (SIGKILL, a power cut) cannot remove its own, so each write into
+a folder first removes the ones whose process is gone (see :func:`clean_stale_temps`).
+
+Any failure to write (a read-only disk, no permission, a full disk, a path that names a
+file as a folder) raises :class:`OutputError`, an :class:`InputError` that is also an
+:class:`OSError`, whose message names the output, the cause and what to do.
 """
 
 from __future__ import annotations
 
 import contextlib
+import errno
+import json
 import os
 import queue
 import re
 import secrets
 import shutil
+import socket
 import threading
+import time
+import zlib
 from collections.abc import Iterator
 from pathlib import Path
 from types import TracebackType
@@ -55,14 +70,109 @@ OutputKind = Literal["image", "video", "sequence"]
 # One printf-style integer field such as %d or %04d in a sequence file name.
 _FIELD = re.compile(r"%(0?[1-9]\d*)?d")
 _TMP_MARK = ".tmp-"
+TEMP_PREFIX = ".shaderworks.tmp-"
+MANIFEST_NAME = ".shaderworks-frames.json"
+# Temp names carry the host too: on a folder shared between machines a PID means nothing
+# elsewhere, so only temps of this host are ever judged stale.
+_HOST = f"{zlib.crc32(socket.gethostname().encode()) & 0xFFFFFFFF:08x}"
+_STALE_NAME = re.compile(re.escape(TEMP_PREFIX) + r"(\d+)-([0-9a-f]{8})-[0-9a-f]{8}(?:\..*)?")
+
+
+class OutputError(InputError, OSError):
+    """An output that cannot be written: the path, the cause and what to do.
+
+    It is an :class:`OSError` too, so code that catches ``OSError`` around a write keeps
+    working; ``errno`` is the system's error number when there was one.
+    """
+
+    def __init__(self, path: str | Path, cause: str, *, hint: str, errno_: int | None = None):
+        self.path = Path(path)
+        self.cause = cause
+        super().__init__(f"cannot write {path}: {cause}", hint=hint)
+        self.errno = errno_
+        self.strerror = cause
+        self.filename = str(path)
+
+    def at(self, path: str | Path) -> OutputError:
+        """The same failure reported for another path (a staged file's final name)."""
+        return OutputError(path, self.cause, hint=self.hint or "", errno_=self.errno)
+
+
+# What to do about each cause (errno); the cause itself is the system's own words.
+_HINTS = {
+    errno.ENOSPC: "the disk is full: free some space there, or write the output to another disk "
+    "(a smaller size or fewer frames also needs less)",
+    errno.EDQUOT: "your disk quota is used up: free some space, or write to another disk",
+    errno.EROFS: "that file system is mounted read-only: choose an output path on a writable disk",
+    errno.EACCES: "you may not write there: choose a folder you own, or change its permissions",
+    errno.EPERM: "you may not write there: choose a folder you own, or change its permissions",
+    errno.ENOENT: "that folder does not accept new files (a system folder such as /proc or /sys?): "
+    "choose an output path in an ordinary folder",
+    errno.ENOTDIR: "a part of the path is a file, not a folder: choose an output path whose "
+    "folders are folders",
+    errno.EISDIR: "that path is a folder: give a file name",
+    errno.EFBIG: "the file is too large for that file system: write to another disk, or make "
+    "the output smaller",
+    errno.ENAMETOOLONG: "the name is too long: choose a shorter output path",
+    errno.EIO: "the disk reported an input/output error: check the disk, or write elsewhere",
+}
+_DEFAULT_HINT = "choose another output path, or check that folder and its disk"
+
+
+def output_error(path: str | Path, exc: BaseException) -> OutputError:
+    """Turn the ``OSError`` (or a library's error about a file) of writing ``path`` into an
+    :class:`OutputError` that names the path, the cause and what to do."""
+    if isinstance(exc, OutputError):
+        return exc
+    code = exc.errno if isinstance(exc, OSError) else None
+    if code is None:
+        code = _errno_in_text(str(exc))
+    if code is not None and code in errno.errorcode:
+        cause = os.strerror(code)
+    else:
+        cause = (
+            (exc.strerror if isinstance(exc, OSError) else None) or str(exc) or type(exc).__name__
+        )
+    cause = cause[:1].lower() + cause[1:]  # "no space left on device", as in a sentence
+    return OutputError(path, cause, hint=_HINTS.get(code or -1, _DEFAULT_HINT), errno_=code)
+
+
+def _errno_in_text(text: str) -> int | None:
+    """The errno whose message a library put in its own error text (OpenEXR, ffmpeg)."""
+    for code in _HINTS:
+        if os.strerror(code).lower() in text.lower():
+            return code
+    return None
+
+
+@contextlib.contextmanager
+def reporting(path: str | Path) -> Iterator[None]:
+    """Inside the block, a failure to write becomes an :class:`OutputError` about ``path``."""
+    try:
+        yield
+    except OutputError:
+        raise
+    except OSError as exc:
+        raise output_error(path, exc) from exc
+
+
+def check_output_path(path: str | Path, *, flag: str = "-o") -> Path:
+    """Refuse an empty output path (``Path("")`` would silently mean the current folder)."""
+    if isinstance(path, str) and not path.strip():
+        raise InputError(
+            f"{flag}: the output path is empty",
+            hint="name a file (e.g. out/render.png) or a folder (e.g. out/frames)",
+        )
+    return Path(path)
 
 
 def output_kind(path: str | Path) -> OutputKind:
     """Say what kind of output ``path`` names: one image, a video, or a frame sequence.
 
-    Raises :class:`InputError` for a suffix nobody writes, listing the accepted ones.
+    Raises :class:`InputError` for a suffix nobody writes, listing the accepted ones, and
+    for an empty path.
     """
-    path = Path(path)
+    path = check_output_path(path, flag="output")
     if "%" in path.name:
         _split_pattern(path)  # validates the pattern and its suffix
         return "sequence"
@@ -132,15 +242,20 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
     """Yield a temporary path next to ``path``; move it over ``path`` if the block succeeds.
 
     The temporary file keeps the destination's suffix (libraries pick the format from
-    it). If the block raises, the temporary file is deleted and ``path`` is untouched.
+    it). If the block raises, the temporary file is deleted and ``path`` is untouched; an
+    ``OSError`` (a full or read-only disk) is raised as an :class:`OutputError` about ``path``.
+    Stale temporary files of dead processes in that folder are removed first.
     """
     path = Path(path)
     tmp = _temp_sibling(path)
     try:
         yield tmp
         os.replace(tmp, path)
-    except BaseException:
-        tmp.unlink(missing_ok=True)
+    except BaseException as exc:
+        with contextlib.suppress(OSError):  # a read-only disk may refuse even this
+            tmp.unlink(missing_ok=True)
+        if isinstance(exc, OSError) and not isinstance(exc, OutputError):
+            raise output_error(path, exc) from exc
         raise
 
 
@@ -190,7 +305,7 @@ class FrameWriter:
         self.frames_written = 0
         self._shape: tuple[int, int] | None = None
         self._finished = False
-        self._gif_frames: list[Image.Image] = []
+        self._gif: _GifStream | None = None
         self._image: np.ndarray | None = None
         self._tmp: Path | None = None
         self._video: Any = None  # imageio's ffmpeg writer
@@ -199,9 +314,9 @@ class FrameWriter:
         if self.kind == "sequence":
             self._folder, self._prefix, self._field, self._tail = self._sequence_layout()
             self._format = _suffix_of(self._tail)
-        # Encoding (zlib, the pipe to ffmpeg) releases the GIL: do it on a worker thread so
-        # that the next frame renders meanwhile.
-        self._threaded = self.kind == "sequence" or self.path.suffix.lower() == ".mp4"
+        # Encoding (zlib, the pipe to ffmpeg, GIF quantising) releases the GIL: do it on a
+        # worker thread so that the next frame renders meanwhile.
+        self._threaded = self.kind != "image"
         self._queue: queue.Queue[tuple[int, np.ndarray] | None] = queue.Queue(maxsize=3)
         self._worker: threading.Thread | None = None
         self._worker_error: BaseException | None = None
@@ -266,8 +381,12 @@ class FrameWriter:
             with contextlib.suppress(Exception):
                 self._video.close()
             self._video = None
+        if self._gif is not None:
+            self._gif.discard()
+            self._gif = None
         if self._tmp is not None:
-            self._tmp.unlink(missing_ok=True)
+            with contextlib.suppress(OSError):  # a read-only disk may refuse even this
+                self._tmp.unlink(missing_ok=True)
             self._tmp = None
         if self._stage is not None:
             shutil.rmtree(self._stage, ignore_errors=True)
@@ -277,7 +396,6 @@ class FrameWriter:
             with contextlib.suppress(OSError):
                 self._made_folder.rmdir()
             self._made_folder = None
-        self._gif_frames.clear()
         self._image = None
 
     def _enqueue(self, index: int, data: np.ndarray) -> None:
@@ -338,6 +456,10 @@ class FrameWriter:
     # -- per-kind work ---------------------------------------------------------------
 
     def _append(self, data: np.ndarray, index: int) -> None:
+        with reporting(self.path):
+            self._append_kind(data, index)
+
+    def _append_kind(self, data: np.ndarray, index: int) -> None:
         suffix = self.path.suffix.lower()
         if self.kind == "image":
             if index >= 1:
@@ -353,8 +475,10 @@ class FrameWriter:
             name = self._frame_name(index)
             _write_image_file(self._stage / name, self._format, data)
         elif suffix == ".gif":
-            rgb = _to_uint8(data)[:, :, :3]
-            self._gif_frames.append(Image.fromarray(np.ascontiguousarray(rgb)))
+            if self._gif is None:
+                self._tmp = _temp_sibling(self.path)
+                self._gif = _GifStream(self._tmp, duration=max(10, round(1000.0 / self.fps)))
+            self._gif.append(_to_uint8(data)[:, :, :3])
         else:
             self._append_mp4(data)
 
@@ -382,7 +506,25 @@ class FrameWriter:
                 # smooth frames compress well anyway; CRF 18 keeps them visually lossless.
                 output_params=["-crf", "18", "-preset", "ultrafast"],
             )
-        self._video.append_data(np.ascontiguousarray(rgb))
+        try:
+            self._video.append_data(np.ascontiguousarray(rgb))
+        except (OSError, RuntimeError, ValueError) as exc:
+            raise self._ffmpeg_error(exc) from exc
+
+    def _ffmpeg_error(self, exc: BaseException) -> OutputError:
+        """ffmpeg writes the file itself and we only see a broken pipe: tell the cause from
+        the disk (read-only, full) where we can, else quote ffmpeg."""
+        code = _errno_in_text(str(exc)) if not isinstance(exc, BrokenPipeError) else None
+        if code is None:
+            code = _disk_trouble(self.path.parent)
+        if code is not None:
+            return output_error(self.path, OSError(code, os.strerror(code)))
+        first = str(exc).strip().splitlines()[0] if str(exc).strip() else type(exc).__name__
+        return OutputError(
+            self.path,
+            f"ffmpeg stopped writing the video ({first})",
+            hint="see ffmpeg's message above; check the disk, or write a .gif or frames instead",
+        )
 
     def _finish(self) -> Path:
         suffix = self.path.suffix.lower()
@@ -391,23 +533,20 @@ class FrameWriter:
             return write_image(self.path, self._image)
         if self.kind == "sequence":
             return self._finish_sequence()
-        if suffix == ".gif":
-            with atomic_path(self.path) as tmp:
-                first, *rest = self._gif_frames
-                first.save(
-                    tmp,
-                    format="GIF",
-                    save_all=True,
-                    append_images=rest,
-                    duration=max(10, round(1000.0 / self.fps)),
-                    loop=0,
-                )
-            self._gif_frames.clear()
-            return self.path
-        assert self._video is not None and self._tmp is not None
-        self._video.close()
-        self._video = None
-        os.replace(self._tmp, self.path)
+        assert self._tmp is not None
+        with reporting(self.path):
+            if suffix == ".gif":
+                assert self._gif is not None
+                self._gif.close()
+                self._gif = None
+            else:
+                assert self._video is not None
+                video, self._video = self._video, None
+                try:
+                    video.close()
+                except (OSError, RuntimeError, ValueError) as exc:
+                    raise self._ffmpeg_error(exc) from exc
+            os.replace(self._tmp, self.path)
         self._tmp = None
         return self.path
 
@@ -434,32 +573,151 @@ class FrameWriter:
         if not folder.exists():
             _make_parent(folder / "frame")
             self._made_folder = folder  # removed again (if empty) when the render fails
-        stage = folder / f".shaderworks{_TMP_MARK}{secrets.token_hex(4)}"
+        clean_stale_temps(folder)  # stages of renders killed outright
+        stage = folder / _temp_name()
         stage.mkdir()
         return stage
 
     def _finish_sequence(self) -> Path:
         assert self._stage is not None
-        for index in range(self.frames_written):
-            name = self._frame_name(index)
-            os.replace(self._stage / name, self._folder / name)
-        self._stage.rmdir()
-        self._stage = None
-        self._made_folder = None
-        self._remove_stale_frames()
+        with reporting(self.path):
+            for index in range(self.frames_written):
+                name = self._frame_name(index)
+                os.replace(self._stage / name, self._folder / name)
+            self._stage.rmdir()
+            self._stage = None
+            self._made_folder = None
+            self._remove_frames_of_earlier_runs()
         return self._folder
 
-    def _remove_stale_frames(self) -> None:
-        """Delete frames of this pattern numbered past the new end (from a longer run)."""
-        name_re = re.compile(re.escape(self._prefix) + r"(\d+)" + re.escape(self._tail))
-        for entry in self._folder.iterdir():
-            match = name_re.fullmatch(entry.name)
-            if not match or not entry.is_file():
-                continue
-            index = int(match.group(1))
-            # The name check skips files whose digits are padded differently: not ours.
-            if index >= self.frames_written and entry.name == self._frame_name(index):
-                entry.unlink()
+    def _remove_frames_of_earlier_runs(self) -> None:
+        """Delete frames of this pattern numbered past the new end that an earlier render
+        wrote, as its manifest says, and that nobody changed since; record this render."""
+        pattern = self._prefix + self._field + self._tail
+        manifest = _read_manifest(self._folder)
+        earlier = manifest.get(pattern)
+        if earlier is not None:
+            for index in range(self.frames_written, earlier["frames"]):
+                path = self._folder / self._frame_name(index)
+                try:
+                    info = path.lstat()
+                except OSError:
+                    continue
+                # A file changed after that render finished is the user's now: keep it.
+                if path.is_file() and info.st_mtime_ns <= earlier["written_ns"]:
+                    path.unlink()
+        manifest[pattern] = {"frames": self.frames_written, "written_ns": time.time_ns()}
+        _write_manifest(self._folder, manifest)
+
+
+def _read_manifest(folder: Path) -> dict[str, dict[str, int]]:
+    """The sequences written into ``folder`` (pattern -> frames, finish time); {} if none.
+
+    A damaged or foreign manifest counts as none: then nothing is ever removed.
+    """
+    try:
+        data = json.loads((folder / MANIFEST_NAME).read_text(encoding="utf-8"))
+        sequences = data["sequences"]
+        return {
+            str(pattern): {"frames": int(entry["frames"]), "written_ns": int(entry["written_ns"])}
+            for pattern, entry in sequences.items()
+        }
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
+        return {}
+
+
+def _write_manifest(folder: Path, sequences: dict[str, dict[str, int]]) -> None:
+    text = json.dumps(
+        {
+            "about": "frames written here by shaderworks; only these are ever removed",
+            "version": 1,
+            "sequences": sequences,
+        },
+        indent=1,
+    )
+    with atomic_path(folder / MANIFEST_NAME) as tmp:
+        tmp.write_text(text + "\n", encoding="utf-8")
+
+
+def _disk_trouble(folder: Path) -> int | None:
+    """EROFS or ENOSPC if the disk holding ``folder`` is read-only or (almost) full."""
+    try:
+        info = os.statvfs(folder)
+    except OSError:
+        return None
+    if info.f_flag & os.ST_RDONLY:
+        return errno.EROFS
+    if info.f_bavail * info.f_frsize < 1 << 20:
+        return errno.ENOSPC
+    return None
+
+
+class _GifStream:
+    """A looping GIF written frame by frame, holding at most two frames in memory.
+
+    Like Pillow's own ``save_all`` (which keeps every frame until the end), each frame
+    gets an adaptive palette, only the rectangle that changed since the previous frame is
+    stored, and identical consecutive frames merge into one longer frame; here the frame
+    waits only until the next one shows whether it lasts longer.
+    """
+
+    def __init__(self, path: Path, *, duration: int) -> None:
+        self.path = path
+        self.duration = duration
+        self._file = open(path, "wb")  # noqa: SIM115 - closed by close() or discard()
+        self._shown: np.ndarray | None = None  # the colours the viewer shows now
+        self._pending: tuple[Image.Image, tuple[int, int], int] | None = None
+        self._first = True
+
+    def append(self, rgb: np.ndarray) -> None:
+        from PIL import GifImagePlugin
+
+        frame = Image.fromarray(np.ascontiguousarray(rgb)).convert(
+            "P", palette=Image.Palette.ADAPTIVE
+        )
+        shown = np.asarray(frame.convert("RGB"))
+        if self._shown is None:
+            header, _ = GifImagePlugin.getheader(frame, info={"loop": 0})
+            self._file.write(b"".join(header))
+            self._pending = (frame, (0, 0), self.duration)
+            self._shown = shown
+            return
+        changed = np.any(shown != self._shown, axis=2)
+        if not changed.any():  # the same picture: the pending frame lasts longer
+            assert self._pending is not None
+            image, offset, duration = self._pending
+            self._pending = (image, offset, duration + self.duration)
+            return
+        self._flush()
+        rows, cols = np.flatnonzero(changed.any(axis=1)), np.flatnonzero(changed.any(axis=0))
+        box = (int(cols[0]), int(rows[0]), int(cols[-1]) + 1, int(rows[-1]) + 1)
+        # The viewer keeps what lies outside the box (no disposal), so the canvas becomes
+        # exactly this frame's quantised colours.
+        self._pending = (frame.crop(box), box[:2], self.duration)
+        self._shown = shown
+
+    def _flush(self) -> None:
+        from PIL import GifImagePlugin
+
+        if self._pending is None:
+            return
+        image, offset, duration = self._pending
+        params: dict[str, Any] = {"duration": duration}
+        if not self._first:
+            params["include_color_table"] = True  # each frame has its own palette
+        self._file.write(b"".join(GifImagePlugin.getdata(image, offset, **params)))
+        self._first = False
+        self._pending = None
+
+    def close(self) -> None:
+        """Write the last frame and the trailer; the file is complete."""
+        self._flush()
+        self._file.write(b";")
+        self._file.close()
+
+    def discard(self) -> None:
+        with contextlib.suppress(OSError):
+            self._file.close()
 
 
 def _split_pattern(path: Path) -> tuple[Path, str, str, str]:
@@ -496,30 +754,170 @@ def _make_parent(path: Path) -> None:
         path.parent.mkdir(parents=True, exist_ok=True)
     except (FileExistsError, NotADirectoryError):
         blocker = next((p for p in [path.parent, *path.parent.parents] if p.is_file()), path.parent)
-        raise InputError(
-            f"cannot write {path}: {blocker} is a file, not a folder",
-            place=str(path),
+        raise OutputError(
+            path,
+            f"{blocker} is a file, not a folder",
             hint="choose an output path whose folders are folders",
+            errno_=errno.ENOTDIR,
         ) from None
-    except PermissionError as exc:
-        raise InputError(f"cannot create the folder {path.parent}: {exc.strerror}") from None
+    except OSError as exc:
+        raise output_error(path, exc) from exc
+
+
+def _temp_name(stem: str = "") -> str:
+    """A fresh hidden temporary name; ``stem`` (a file name) keeps the suffix at the end."""
+    name = f"{TEMP_PREFIX}{os.getpid()}-{_HOST}-{secrets.token_hex(4)}"
+    return f"{name}.{stem}" if stem else name
 
 
 def _temp_sibling(path: Path) -> Path:
     """Create an empty, exclusive temporary file in ``path``'s folder and return it."""
     _make_parent(path)
-    suffix = path.suffix
+    clean_stale_temps(path.parent)
     for _ in range(100):
-        tmp = path.with_name(f".{path.stem}{_TMP_MARK}{secrets.token_hex(4)}{suffix}")
+        tmp = path.with_name(_temp_name(path.name))
         try:
             # O_EXCL: never clobber anything; 0o666 lets the umask decide permissions
             # (tempfile.mkstemp would leave the final file readable by its owner only).
             fd = os.open(tmp, os.O_WRONLY | os.O_CREAT | os.O_EXCL, 0o666)
         except FileExistsError:
             continue
+        except OSError as exc:
+            raise output_error(path, exc) from exc
         os.close(fd)
         return tmp
-    raise InputError(f"cannot create a temporary file next to {path}", place=str(path.parent))
+    raise OutputError(path, "no free temporary name next to it", hint=_DEFAULT_HINT)
+
+
+# Folders already cleaned by this process: stale temps come from processes that died
+# before, so one look per folder is enough (and a loop of writes stays O(n)).
+_CLEANED: set[str] = set()
+
+
+def clean_stale_temps(folder: str | Path) -> list[Path]:
+    """Remove the temporary files and folders in ``folder`` left by dead processes.
+
+    A temp's name records the PID and host of its writer. It is stale when that process
+    has ended, or when the PID now belongs to a process started after the temp was last
+    written (the PID was reused). Temps of other hosts and of live writers are kept.
+    Returns what was removed; failures to remove are ignored (the next run tries again).
+    """
+    folder = Path(folder)
+    key = str(folder.absolute())
+    if key in _CLEANED:
+        return []
+    if len(_CLEANED) > 4096:
+        _CLEANED.clear()
+    _CLEANED.add(key)
+    removed: list[Path] = []
+    try:
+        entries = list(os.scandir(folder))
+    except OSError:
+        return removed
+    for entry in entries:
+        match = _STALE_NAME.fullmatch(entry.name)
+        if match is None or match.group(2) != _HOST:
+            continue
+        pid = int(match.group(1))
+        try:
+            made = entry.stat(follow_symlinks=False).st_mtime
+        except OSError:
+            continue
+        if pid == os.getpid() or _process_alive(pid, since=made):
+            continue
+        path = Path(entry.path)
+        with contextlib.suppress(OSError):
+            if entry.is_dir(follow_symlinks=False):
+                shutil.rmtree(path)
+            else:
+                path.unlink()
+            removed.append(path)
+    return removed
+
+
+def _process_alive(pid: int, *, since: float) -> bool:
+    """Whether process ``pid`` runs and could have written something at time ``since``."""
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except PermissionError:
+        return True  # another user's process: alive
+    proc = Path(f"/proc/{pid}")
+    try:
+        stat = (proc / "stat").read_text()
+        started = proc.stat().st_ctime
+    except OSError:
+        return True  # no /proc: trust the signal
+    if stat[stat.rfind(")") + 2 : stat.rfind(")") + 3] in ("Z", "X"):
+        return False  # a zombie: it has exited, only its parent has not reaped it yet
+    # 1 s of slack: the /proc time and file times have different resolutions.
+    return started <= since + 1.0
+
+
+def make_folder(folder: str | Path) -> Path:
+    """Create ``folder`` (and its parents) for output, or raise an :class:`OutputError`."""
+    folder = Path(folder)
+    if folder.exists() and not folder.is_dir():
+        raise OutputError(
+            folder,
+            "it exists and is a file, not a folder",
+            hint="name a new folder, or remove that file",
+            errno_=errno.ENOTDIR,
+        )
+    _make_parent(folder / "x")
+    return folder
+
+
+@contextlib.contextmanager
+def staged_folder(folder: str | Path) -> Iterator[Path]:
+    """Build a folder of outputs all or nothing: yield a hidden staging folder inside
+    ``folder``; when the block succeeds its files are moved into ``folder`` (replacing files
+    of the same names, keeping every other file there), else it is deleted, and so is
+    ``folder`` if this call created it and it is empty. Failures to write are reported
+    with the final names, not the staging ones."""
+    folder = Path(folder)
+    created = not folder.exists()
+    make_folder(folder)
+    clean_stale_temps(folder)
+    stage = folder / _temp_name()
+    try:
+        with reporting(folder):
+            stage.mkdir()
+        yield stage
+        with reporting(folder):
+            _merge_into(stage, folder)
+            stage.rmdir()
+    except BaseException as exc:
+        with contextlib.suppress(OSError):
+            shutil.rmtree(stage)
+        if created:
+            with contextlib.suppress(OSError):
+                folder.rmdir()
+        if isinstance(exc, OutputError):
+            with contextlib.suppress(ValueError):
+                raise exc.at(folder / exc.path.relative_to(stage)) from exc
+        raise
+
+
+def _merge_into(stage: Path, folder: Path) -> None:
+    """Move every file below ``stage`` to the same place below ``folder``."""
+    for entry in sorted(stage.iterdir()):
+        target = folder / entry.name
+        if entry.is_dir() and not entry.is_symlink():
+            if not target.exists():
+                os.replace(entry, target)
+                continue
+            if not target.is_dir():
+                raise OutputError(
+                    target, "it is a file, but a folder belongs there", hint=_DEFAULT_HINT
+                )
+            _merge_into(entry, target)
+            entry.rmdir()
+        else:
+            if target.is_dir():
+                raise OutputError(target, "it is a folder", hint=_HINTS[errno.EISDIR])
+            os.replace(entry, target)
 
 
 def _write_image_file(target: Path, suffix: str, data: np.ndarray) -> None:
@@ -533,7 +931,13 @@ def _write_image_file(target: Path, suffix: str, data: np.ndarray) -> None:
 
         header = {"compression": OpenEXR.ZIP_COMPRESSION, "type": OpenEXR.scanlineimage}
         rgba = np.ascontiguousarray(_to_float(_with_alpha(data)))
-        OpenEXR.File(header, {"RGBA": rgba}).write(str(target))
+        try:
+            OpenEXR.File(header, {"RGBA": rgba}).write(str(target))
+        except RuntimeError as exc:  # OpenEXR reports a full disk as a RuntimeError
+            code = _errno_in_text(str(exc))
+            if code is None:
+                raise OSError(f"OpenEXR: {exc}") from exc
+            raise OSError(code, os.strerror(code), str(target)) from exc
     elif suffix == ".npy":
         with open(target, "wb") as handle:  # a file object: np.save(path) would add .npy
             np.save(handle, _to_float(_with_alpha(data)), allow_pickle=False)
