@@ -287,7 +287,7 @@ def test_bad_files_raise_mesh_error(tmp_path) -> None:
 
     empty = tmp_path / "empty.obj"
     empty.write_text("")
-    with pytest.raises(MeshError, match="no triangles"):
+    with pytest.raises(MeshError, match=r"empty \(0 bytes\)"):
         load_mesh(empty)
 
     other = tmp_path / "model.xyz"

@@ -20,7 +20,10 @@ from __future__ import annotations
 
 import dataclasses
 import os
+import stat
+import struct
 import threading
+import warnings
 from collections import OrderedDict
 from dataclasses import dataclass
 from pathlib import Path
@@ -464,6 +467,7 @@ def load_mesh(spec: str | os.PathLike[str] | Mesh, **options: Any) -> Mesh:
     """
     if isinstance(spec, Mesh):
         return spec
+    _check_spec(spec)
     key = _load_key(spec, options)
     with _LOADED_LOCK:
         mesh = _LOADED.get(key)
@@ -495,12 +499,58 @@ def _load_key(spec: str | os.PathLike[str], options: dict[str, Any]) -> tuple[ob
         return ("missing", os.fspath(spec), frozen_options)
 
 
+def _check_spec(spec: object) -> None:
+    """Refuse what is neither a built-in name, a path nor a :class:`Mesh` (before any use)."""
+    if isinstance(spec, str | os.PathLike) and not isinstance(os.fspath(spec), bytes):
+        if not os.fspath(spec).strip():
+            raise MeshError(
+                "an empty string is not a mesh",
+                hint="give a built-in name (" + ", ".join(BUILTIN_MESHES) + ") or a mesh file",
+            )
+        return
+    shown = repr(spec) if len(repr(spec)) <= 40 else repr(spec)[:37] + "..."
+    raise MeshError(
+        f"a mesh is a built-in name, a file path or a Mesh, not {type(spec).__name__} {shown}",
+        hint="built-in meshes: "
+        + ", ".join(BUILTIN_MESHES)
+        + "; files: "
+        + ", ".join(MESH_FORMATS)
+        + "; or Mesh.from_arrays(positions, indices)",
+    )
+
+
+# mesh file suffix -> the format's name, for messages
+_FORMAT_NAMES = {
+    ".obj": "Wavefront OBJ",
+    ".ply": "PLY",
+    ".stl": "STL",
+    ".off": "OFF",
+    ".glb": "binary glTF (GLB)",
+    ".gltf": "glTF",
+}
+
+
 def _load_uncached(spec: str | os.PathLike[str], **options: Any) -> Mesh:
     from . import shapes
 
     if isinstance(spec, str) and spec.strip().lower() in BUILTIN_MESHES:
         return shapes.build(spec.strip().lower(), **options)
     path = Path(spec)
+    try:
+        mode = os.stat(path).st_mode
+    except OSError:
+        mode = None
+    if mode is not None and stat.S_ISDIR(mode):
+        raise MeshError(
+            f"{os.fspath(spec)} is a folder, not a mesh file",
+            hint="give the mesh file inside it (" + ", ".join(MESH_FORMATS) + ")",
+        )
+    if mode is not None and not stat.S_ISREG(mode):
+        # a FIFO or a device would block or never end: never read one
+        raise MeshError(
+            f"{os.fspath(spec)} is not a regular file (a named pipe or device?)",
+            hint="give a mesh file on disk",
+        )
     if path.is_file():
         if options:
             raise MeshError(
@@ -518,8 +568,6 @@ def _load_uncached(spec: str | os.PathLike[str], **options: Any) -> Mesh:
             f"unknown built-in mesh {text!r} (and no such file)",
             hint=f"{close} {builtin_list}" if close else builtin_list,
         )
-    if path.exists():
-        raise MeshError("is not a file", place=text)
     raise MeshError(
         "mesh file not found",
         hint=f"check the path; formats: {', '.join(MESH_FORMATS)}; or a {builtin_list}",
@@ -540,16 +588,26 @@ def _load_file(path: Path) -> Mesh:
             place=str(path),
             hint=formats,
         )
+    fmt = _FORMAT_NAMES.get(suffix, suffix)
+    cannot = f"cannot read mesh file {path} as {fmt}"
+    size = path.stat().st_size
+    if size == 0:
+        raise MeshError(f"{cannot}: the file is empty (0 bytes)", hint=f"re-export it; {formats}")
     try:
         # no force="mesh": that path drops the normals stored in the file; we concatenate
         # scene nodes ourselves below. process=False keeps UV seams split.
         loaded = trimesh.load(str(path), process=False)
-        parts = _trimesh_parts(loaded)
+        parts = _trimesh_parts(loaded, f"{cannot}: ")
     except MeshError:
         raise
+    except MemoryError:
+        raise MeshError(f"{cannot}: not enough memory", hint="simplify the mesh") from None
     except Exception as exc:  # trimesh raises anything from ValueError to struct.error
-        cause = str(exc) or type(exc).__name__
-        raise MeshError(f"cannot read mesh file: {cause}", hint=formats, place=place) from None
+        raise MeshError(
+            f"{cannot}: {_read_failure(exc, path, suffix, size)}",
+            hint=f"the file may be truncated or corrupt, or not really {fmt}; re-export it; "
+            + formats,
+        ) from None
     if not parts or sum(len(p[1]) for p in parts) == 0:
         raise MeshError(
             "the file contains no triangles (a point cloud, lines or an empty scene?)",
@@ -559,11 +617,45 @@ def _load_file(path: Path) -> Mesh:
     return _assemble(parts, path.stem, place)
 
 
+def _read_failure(exc: Exception, path: Path, suffix: str, size: int) -> str:
+    """What trimesh's exception means for the user."""
+    # trimesh decodes non-UTF-8 text through charset_normalizer, an optional package: its
+    # absence (or any decode error) means the bytes are not text in the first place
+    text_failure = isinstance(exc, UnicodeDecodeError) or (
+        isinstance(exc, ImportError) and "charset" in str(exc)
+    )
+    if text_failure and suffix == ".stl":
+        with path.open("rb") as file:
+            head = file.read(84)
+        if len(head) == 84:
+            (count,) = struct.unpack("<I", head[80:84])
+            return (
+                "it is neither ASCII STL text nor a binary STL (its header promises "
+                f"{count:,} triangles, {84 + 50 * count:,} bytes; the file has {size:,})"
+            )
+        return f"it is neither ASCII STL text nor a binary STL (only {size} bytes)"
+    if text_failure:
+        return "it is not UTF-8 text (a binary or corrupt file?)"
+    if suffix == ".gltf":
+        import json
+
+        try:
+            json.loads(path.read_bytes())
+        except (ValueError, UnicodeDecodeError) as bad:
+            return f"it is not glTF's JSON text ({bad})"
+    if isinstance(exc, KeyError):  # a field the format requires is missing
+        return f"{exc} is missing or refers to nothing"
+    return str(exc) or type(exc).__name__
+
+
 _Part = tuple[np.ndarray, np.ndarray, "np.ndarray | None", "np.ndarray | None", "np.ndarray | None"]
 
 
-def _trimesh_parts(loaded: Any) -> list[_Part]:
-    """(positions, faces, normals|None, uvs|None, colors|None) per mesh, in world space."""
+def _trimesh_parts(loaded: Any, prefix: str = "") -> list[_Part]:
+    """(positions, faces, normals|None, uvs|None, colors|None) per mesh, in world space.
+
+    ``prefix`` starts the message of a :class:`MeshError` for malformed data.
+    """
     import trimesh
 
     items: list[tuple[trimesh.Trimesh, np.ndarray]] = []
@@ -578,6 +670,13 @@ def _trimesh_parts(loaded: Any) -> list[_Part]:
     parts: list[_Part] = []
     for geom, transform in items:
         pos = np.asarray(geom.vertices, dtype=np.float64)
+        if pos.ndim != 2 or pos.shape[1] != 3:
+            # trimesh keeps the shortest vertex line's width: a truncated "v x y" line
+            raise MeshError(
+                f"{prefix}vertices need 3 coordinates each, the file gives "
+                f"{pos.shape[1] if pos.ndim == 2 else 0} (a truncated or malformed line?)",
+                hint="re-export the mesh; every vertex needs x, y and z",
+            )
         faces = np.asarray(geom.faces, dtype=np.int64).reshape(-1, 3)
         n = len(pos)
         # trimesh keeps file normals only in its cache; asking for .vertex_normals would
@@ -631,6 +730,21 @@ def _assemble(parts: list[_Part], name: str, place: str) -> Mesh:
     # drop triangles touching non-finite vertices, repeating a vertex, or with no area
     finite = np.isfinite(positions).all(axis=1)
     keep = finite[faces].all(axis=1)
+    bad_vertices = int((~finite[np.unique(faces)]).sum()) if faces.size else 0
+    if bad_vertices and not keep.any():
+        raise MeshError(
+            f"{bad_vertices} of the {n} vertices have NaN or infinite coordinates and every "
+            "triangle uses one of them: nothing is left to draw",
+            hint="fix the export (NaN often comes from a division by zero in a script)",
+            place=place,
+        )
+    if bad_vertices:
+        # the documented repair, but a picture with holes must not arrive silently
+        warnings.warn(
+            f"{place}: {bad_vertices} vertex(es) with NaN or infinite coordinates; the "
+            f"{int((~keep).sum())} triangle(s) using them are dropped",
+            stacklevel=5,  # _assemble, _load_file, _load_uncached, load_mesh: its caller
+        )
     keep &= (
         (faces[:, 0] != faces[:, 1]) & (faces[:, 1] != faces[:, 2]) & (faces[:, 2] != faces[:, 0])
     )
