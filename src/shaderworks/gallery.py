@@ -18,7 +18,7 @@ from importlib import resources
 from pathlib import Path
 
 from shaderworks.errors import InputError
-from shaderworks.io.writers import FrameWriter, atomic_path, write_image
+from shaderworks.io.writers import FrameWriter, atomic_path, staged_folder, write_image
 from shaderworks.project.runner import ProjectRunner
 from shaderworks.project.schema import load_project
 
@@ -211,24 +211,40 @@ def write_gallery(
     progress: bool = True,
 ) -> Path:
     """Render the examples under ``examples`` (default: the shipped ones) into ``out``;
-    returns ``out/index.html``."""
-    from pygments.formatters import HtmlFormatter
+    returns ``out/index.html``.
+
+    All or nothing: the pictures and the page are made in a hidden folder inside ``out``
+    and moved there only when all are done, so a failure (a shader error, a full disk)
+    leaves ``out`` as it was. Files of other names in ``out`` are kept.
+    """
 
     folders = find_examples(examples_root() if examples is None else examples, only)
     projects = {folder: load_project(folder) for folder in folders}  # validate all first
     if not only:  # in lecture order: by the first slide number, then by id
         folders.sort(key=lambda f: (_first_slide(projects[f].slide), _natural_key(f.name)))
-    entries: list[GalleryEntry] = []
-    if progress:
-        from shaderworks.progress import progress_bar
+    with staged_folder(out) as stage:
+        entries = _render_examples(folders, stage, progress)
+        _write_page(entries, stage / "index.html")
+    return out / "index.html"
 
-        with progress_bar() as bar:
-            task = bar.add_task("rendering the gallery", total=len(folders))
-            for folder in folders:
-                entries.append(render_example(folder, out))
-                bar.advance(task)
-    else:
-        entries = [render_example(folder, out) for folder in folders]
+
+def _render_examples(folders: list[Path], out: Path, progress: bool) -> list[GalleryEntry]:
+    if not progress:
+        return [render_example(folder, out) for folder in folders]
+    from shaderworks.progress import progress_bar
+
+    entries: list[GalleryEntry] = []
+    with progress_bar() as bar:
+        task = bar.add_task("rendering the gallery", total=len(folders))
+        for folder in folders:
+            entries.append(render_example(folder, out))
+            bar.advance(task)
+    return entries
+
+
+def _write_page(entries: list[GalleryEntry], index: Path) -> None:
+    from pygments.formatters import HtmlFormatter
+
     css = _STYLE + HtmlFormatter(cssclass="code").get_style_defs(".code")
     page = (
         "<!doctype html><html><head><meta charset='utf-8'>"
@@ -239,7 +255,5 @@ def write_gallery(
         "render test with a golden image.</p>"
         f'<div class="grid">{"".join(_card(e) for e in entries)}</div></body></html>'
     )
-    index = out / "index.html"
     with atomic_path(index) as tmp:
         tmp.write_text(page, encoding="utf-8")
-    return index

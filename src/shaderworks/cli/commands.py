@@ -116,10 +116,10 @@ def _refuse_draw_options_with_project(args: argparse.Namespace) -> None:
 
 def cmd_render(args: argparse.Namespace) -> int:
     from shaderworks import api
-    from shaderworks.io.writers import output_kind, write_image
+    from shaderworks.io.writers import check_output_path, output_kind, write_image
     from shaderworks.scene.camera import Camera
 
-    output = Path(args.output)
+    output = check_output_path(args.output)
     kind = output_kind(output)
     eight_bit = eight_bit_output(output)
     if args.project:
@@ -330,20 +330,24 @@ def _int_option(flag: str, text: str) -> int:
 
 
 def cmd_noise_report(args: argparse.Namespace) -> int:
+    from shaderworks.io.writers import check_output_path
     from shaderworks.noise.report import write_noise_report
 
-    index = write_noise_report(args.kinds, Path(args.output), size=args.size, seed=args.seed)
+    output = check_output_path(args.output)
+    index = write_noise_report(args.kinds, output, size=args.size, seed=args.seed)
     print(index)
     return 0
 
 
 def cmd_rng_report(args: argparse.Namespace) -> int:
+    from shaderworks.io.writers import check_output_path
     from shaderworks.rng import generator_names
     from shaderworks.rng.report import write_rng_report
 
+    output = check_output_path(args.output)
     names = args.generators or generator_names()
     index = write_rng_report(
-        names, Path(args.output), quick=args.quick, dieharder=False if args.no_dieharder else None
+        names, output, quick=args.quick, dieharder=False if args.no_dieharder else None
     )
     print(index)
     return 0
@@ -378,9 +382,11 @@ def cmd_gui(args: argparse.Namespace) -> int:
 
 
 def cmd_new(args: argparse.Namespace) -> int:
+    from shaderworks.io.writers import check_output_path
     from shaderworks.project.scaffold import new_project
 
-    path = new_project(Path(args.name), Path(args.name).name)
+    folder = check_output_path(args.name, flag="new NAME")
+    path = new_project(folder, folder.name)
     print(f"created {path}; render it with: shaderworks render {path} -o {path}/out.png")
     return 0
 
@@ -394,9 +400,9 @@ def cmd_schema(args: argparse.Namespace) -> int:
     if args.output is None:
         sys.stdout.write(text)
         return 0
-    from shaderworks.io.writers import atomic_path
+    from shaderworks.io.writers import atomic_path, check_output_path
 
-    output = Path(args.output)
+    output = check_output_path(args.output)
     if output.is_dir():
         raise InputError(f"{output} is a folder", hint="give a file name, e.g. -o schema.json")
     if not output.parent.is_dir():
@@ -409,14 +415,16 @@ def cmd_schema(args: argparse.Namespace) -> int:
 
 def cmd_demo(args: argparse.Namespace) -> int:
     from shaderworks.gallery import examples_root, write_gallery
-    from shaderworks.io.writers import write_image
+    from shaderworks.io.writers import check_output_path, staged_folder, write_image
     from shaderworks.project.runner import ProjectRunner
 
-    out = Path(args.output)
+    out = check_output_path(args.output)
     runner = ProjectRunner.open(examples_root() / "brick-3")
-    path = write_image(out / "brick.png", runner.render_frame_uint8(0))
+    with staged_folder(out) as stage:  # all or nothing: a failed gallery keeps no brick.png
+        write_image(stage / "brick.png", runner.render_frame_uint8(0))
+        write_gallery(stage / "gallery")
+    path, index = out / "brick.png", out / "gallery" / "index.html"
     print(f"the lecture's brick shader on a plane and a lit sphere: {path.resolve()}")
-    index = write_gallery(out / "gallery")
     print(f"the gallery of every example: {index.resolve()}")
     return 0
 
@@ -426,6 +434,8 @@ def cmd_gallery(args: argparse.Namespace) -> int:
 
     root = Path(args.examples) if args.examples else None  # None: the shipped examples
     only = [name for part in args.only for name in part.split(",") if name] if args.only else None
-    index = write_gallery(Path(args.output), examples=root, only=only)
+    from shaderworks.io.writers import check_output_path
+
+    index = write_gallery(check_output_path(args.output), examples=root, only=only)
     print(index)
     return 0

@@ -894,10 +894,19 @@ def staged_folder(folder: str | Path) -> Iterator[Path]:
         if created:
             with contextlib.suppress(OSError):
                 folder.rmdir()
-        if isinstance(exc, OutputError):
-            with contextlib.suppress(ValueError):
-                raise exc.at(folder / exc.path.relative_to(stage)) from exc
+        if isinstance(exc, OSError):
+            raise _unstaged(exc, stage, folder) from exc
         raise
+
+
+def _unstaged(exc: OSError, stage: Path, folder: Path) -> OutputError:
+    """The error of writing into ``stage``, told with the final names below ``folder``."""
+    if not isinstance(exc, OutputError):
+        exc = output_error(exc.filename if isinstance(exc.filename, str) else folder, exc)
+    try:
+        return exc.at(folder / exc.path.relative_to(stage))
+    except ValueError:  # not about a staged file
+        return exc
 
 
 def _merge_into(stage: Path, folder: Path) -> None:

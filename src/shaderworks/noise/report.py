@@ -679,7 +679,9 @@ def write_noise_report(
     file is written atomically. ``size`` is the side of the sample images (the spectra use
     at least 512x512, below which estimation noise swamps the isotropy numbers).
     Raises :class:`InputError` for an unknown kind or one whose module is missing (before
-    anything is written).
+    anything is written), :class:`~shaderworks.io.writers.OutputError` when a file cannot
+    be written. The files appear in ``folder`` only once all are written (files of other
+    names there are kept).
     """
     import sys
 
@@ -690,10 +692,18 @@ def write_noise_report(
     if isinstance(size, bool) or not isinstance(size, int | np.integer) or size < MIN_SIZE:
         raise InputError(f"size must be a whole number >= {MIN_SIZE}, got {size!r}", place="size")
     chosen = _check_kinds(kinds)
+    from shaderworks.io.writers import staged_folder
+
     out = Path(folder)
-    out.mkdir(parents=True, exist_ok=True)
+    # All or nothing: a failure (a full disk, Ctrl-C) leaves the folder as it was.
+    with staged_folder(out) as stage:
+        _write_report(chosen, stage, size=int(size), seed=seed, progress=progress)
+    return out / "index.html"
+
+
+def _write_report(chosen: list[str], out: Path, *, size: int, seed: int, progress: bool) -> None:
     start = time.perf_counter()
-    sections = _run_all(chosen, lambda kind: _kind_section(kind, out, int(size), seed), progress)
+    sections = _run_all(chosen, lambda kind: _kind_section(kind, out, size, seed), progress)
     stamp = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M UTC")
     template = Template(
         resources.files("shaderworks")
@@ -713,10 +723,8 @@ def write_noise_report(
     )
     from shaderworks.io.writers import atomic_path
 
-    index = out / "index.html"
-    with atomic_path(index) as tmp:
+    with atomic_path(out / "index.html") as tmp:
         tmp.write_text(page, encoding="utf-8")
-    return index
 
 
 def _run_all(

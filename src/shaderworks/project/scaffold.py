@@ -9,7 +9,6 @@ float target ``scene``; pass 2 is a fullscreen vignette that samples ``scene.col
 from __future__ import annotations
 
 import json
-import shutil
 from importlib import resources
 from pathlib import Path
 
@@ -37,7 +36,11 @@ def new_project(path: str | Path, name: str | None = None) -> Path:
 
     Raises:
         InputError: ``path`` is a file or a non-empty folder, or ``name`` is empty.
+        OutputError: the files cannot be written (a read-only or full disk); nothing of
+            the project is left behind.
     """
+    from shaderworks.io.writers import clean_stale_temps, staged_folder
+
     folder = Path(path)
     if folder.exists() and not folder.is_dir():
         raise InputError(
@@ -45,6 +48,8 @@ def new_project(path: str | Path, name: str | None = None) -> Path:
             place=str(folder),
             hint="choose a new folder name for the project",
         )
+    if folder.is_dir():
+        clean_stale_temps(folder)  # what a killed `new` left is no reason to refuse
     if folder.is_dir() and any(folder.iterdir()):
         raise InputError(
             "already exists and is not empty; refusing to overwrite it",
@@ -55,20 +60,12 @@ def new_project(path: str | Path, name: str | None = None) -> Path:
     if not name.strip():
         raise InputError("the project name is empty", place="name", hint="give e.g. my-shader")
     files = template_files()
-    created = not folder.exists()
-    folder.mkdir(parents=True, exist_ok=True)
-    try:
+    # All or nothing: the files are written into a hidden folder inside and moved into
+    # place together; a failure (a full or read-only disk) leaves nothing half-made.
+    with staged_folder(folder) as stage:
         for filename, text in files.items():
             if filename == "shaderworks.toml":
                 # JSON string escapes are valid TOML basic-string escapes.
                 text = text.replace(_NAME_PLACEHOLDER, json.dumps(name, ensure_ascii=False))
-            (folder / filename).write_text(text, encoding="utf-8")
-    except BaseException:
-        # Leave nothing half-made behind: remove what this call wrote.
-        if created:
-            shutil.rmtree(folder, ignore_errors=True)
-        else:
-            for filename in files:
-                (folder / filename).unlink(missing_ok=True)
-        raise
+            (stage / filename).write_text(text, encoding="utf-8")
     return folder

@@ -399,6 +399,8 @@ def write_rng_report(
     ``quick`` shrinks sample sizes and animations (seconds instead of a minute).
     ``dieharder``: None runs it when installed and not ``quick``; True runs it when
     installed; False never. ``dieharder_psamples`` is passed as ``-p``. Returns the page.
+    The files appear in ``folder`` only once all are written (files of other names there
+    are kept); a failure to write raises :class:`~shaderworks.io.writers.OutputError`.
     """
     names = [resolve_name(g) for g in generators]  # InputError before any work
     if not names:
@@ -406,8 +408,9 @@ def write_rng_report(
 
         raise InputError("no generators to report on", hint="e.g. randu apple-rand pcg3d")
     names = list(dict.fromkeys(names))
+    from shaderworks.io.writers import atomic_path, staged_folder
+
     out = Path(folder)
-    out.mkdir(parents=True, exist_ok=True)
     settings = ReportSettings.make(quick)
     available = dieharder_available()
     run_dh = available and (not quick if dieharder is None else dieharder)
@@ -415,14 +418,13 @@ def write_rng_report(
         note = "dieharder is not installed (apt-get install dieharder), so it was skipped."
     else:
         note = "dieharder was not run (quick settings)."
-    reports = _run_all(names, out, settings, run_dh, dieharder_psamples, progress)
-    page = render_html(reports, quick=quick, dieharder_note=note)
-    from shaderworks.io.writers import atomic_path
-
-    index = out / "index.html"
-    with atomic_path(index) as tmp:
-        tmp.write_text(page, encoding="utf-8")
-    return index
+    # All or nothing: a failure (a full disk, Ctrl-C) leaves the folder as it was.
+    with staged_folder(out) as stage:
+        reports = _run_all(names, stage, settings, run_dh, dieharder_psamples, progress)
+        page = render_html(reports, quick=quick, dieharder_note=note)
+        with atomic_path(stage / "index.html") as tmp:
+            tmp.write_text(page, encoding="utf-8")
+    return out / "index.html"
 
 
 def _run_all(
