@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import os
 import re
+import stat as stat_mode
 import time
 from collections import OrderedDict
 from collections.abc import Iterable, Mapping
@@ -74,6 +75,79 @@ _FILE_CACHE_MAX = 256
 # A file modified this recently may change again within one timestamp tick: read it again.
 _RACY_NS = 3_000_000_000
 
+MAX_SHADER_FILE_BYTES = 16 * 1024 * 1024
+"""Largest shader file read (``SHADERWORKS_MAX_SHADER_FILE_BYTES`` raises it): a bigger file
+is not a hand-written shader, and reading it whole would cost memory for nothing."""
+MAX_SHADER_FILE_ENV = "SHADERWORKS_MAX_SHADER_FILE_BYTES"
+
+
+def _max_file_bytes() -> int:
+    raw = os.environ.get(MAX_SHADER_FILE_ENV, "").strip().replace("_", "")
+    try:
+        return max(1, int(raw)) if raw else MAX_SHADER_FILE_BYTES
+    except ValueError:
+        raise InputError(
+            f"{MAX_SHADER_FILE_ENV}={raw!r} is not a number of bytes",
+            place=MAX_SHADER_FILE_ENV,
+            hint=f"e.g. {MAX_SHADER_FILE_ENV}={4 * MAX_SHADER_FILE_BYTES}",
+        ) from None
+
+
+def _not_regular(mode: int) -> str | None:
+    """What a file that is not a regular one is (None for a regular file)."""
+    if stat_mode.S_ISREG(mode):
+        return None
+    if stat_mode.S_ISFIFO(mode):
+        return "a named pipe (FIFO)"
+    if stat_mode.S_ISCHR(mode) or stat_mode.S_ISBLK(mode):
+        return "a device"
+    if stat_mode.S_ISSOCK(mode):
+        return "a socket"
+    return "not a regular file"
+
+
+def _read_shader_file(path: Path, label: str, size: int) -> str:
+    """The text of a regular file, checked: not too large, UTF-8, no NUL bytes, not empty."""
+    limit = _max_file_bytes()
+    if size > limit:
+        raise InputError(
+            f"{label} file {path} is {size:,} bytes, more than the {limit:,} a shader file "
+            "may have",
+            hint=f"a shader is text of at most a few hundred KB; if this one really is "
+            f"larger, raise the limit with {MAX_SHADER_FILE_ENV}",
+        )
+    try:
+        with path.open("rb") as file:
+            data = file.read(limit + 1)  # never more than the limit, whatever stat said
+    except OSError as exc:
+        raise InputError(f"cannot read {label} file {path}: {exc.strerror or exc}") from exc
+    if len(data) > limit:
+        raise InputError(
+            f"{label} file {path} is more than the {limit:,} bytes a shader file may have",
+            hint=f"raise the limit with {MAX_SHADER_FILE_ENV} if it really is a shader",
+        )
+    nul = data.find(b"\0")
+    if nul >= 0:
+        raise InputError(
+            f"{label} file {path} is a binary file, not GLSL text (a NUL byte at offset {nul})",
+            hint="give the shader's source file (.vert, .frag, .glsl), not a compiled or "
+            "other binary file",
+        )
+    try:
+        text = data.decode("utf-8-sig")  # -sig: tolerate a BOM from Windows editors
+    except UnicodeDecodeError as exc:
+        raise InputError(
+            f"{label} file {path} is not UTF-8 text ({exc.reason} at byte {exc.start})",
+            hint="save the file as UTF-8 (GLSL itself is ASCII; only comments may hold "
+            "other characters)",
+        ) from None
+    if not text.strip():
+        raise InputError(
+            f"{label} file {path} is empty" + (" (only white space)" if text else ""),
+            hint="write the shader's source in it (a main() function), or leave the option out",
+        )
+    return text
+
 
 def load_source(value: str | os.PathLike[str], *, label: str = "shader") -> ShaderSource:
     """Accept a path or GLSL source text; read files, name inline text ``<label>``.
@@ -88,6 +162,8 @@ def load_source(value: str | os.PathLike[str], *, label: str = "shader") -> Shad
             raise InputError(f"no library shader {value}", hint=f"library files are in {library}")
         source = load_source(resolved, label=label)
         return ShaderSource(text=source.text, name=value, path=source.path)
+    if isinstance(value, str) and not value.strip():
+        raise _empty_argument(label)
     if isinstance(value, os.PathLike) or (isinstance(value, str) and looks_like_path(value)):
         path = Path(value)
         key = os.fspath(path)
@@ -101,17 +177,21 @@ def load_source(value: str | os.PathLike[str], *, label: str = "shader") -> Shad
                 return hit[1]
         except OSError:
             stat = None
-        if path.is_dir():
+        if stat is not None and stat_mode.S_ISDIR(stat.st_mode):
             raise InputError(f"{label} {path} is a folder", hint="give the shader file inside it")
-        if stat is None or not path.is_file():
+        if stat is None:
             raise InputError(
                 f"{label} file not found: {path}",
                 hint="check the path; a shader argument is a file path or GLSL source text",
             )
-        try:
-            text = path.read_text(encoding="utf-8")
-        except (OSError, UnicodeDecodeError) as exc:
-            raise InputError(f"cannot read {label} file {path}: {exc}") from exc
+        kind = _not_regular(stat.st_mode)
+        if kind is not None:
+            # reading a FIFO blocks until someone writes, /dev/zero never ends: never read
+            raise InputError(
+                f"{label} file {path} is {kind}, not a regular file",
+                hint="give a shader file on disk",
+            )
+        text = _read_shader_file(path, label, stat.st_size)
         source = ShaderSource(text=text, name=str(path), path=path.resolve())
         if hit is not None and hit[1].text == text:
             source = hit[1]  # unchanged: the same object keeps later cache keys cheap
@@ -123,6 +203,13 @@ def load_source(value: str | os.PathLike[str], *, label: str = "shader") -> Shad
     if not isinstance(value, str):
         raise InputError(f"{label} must be a path or GLSL text, got {type(value).__name__}")
     return ShaderSource(text=value, name=f"<{label}>")
+
+
+def _empty_argument(label: str) -> InputError:
+    return InputError(
+        f"the {label} is an empty string",
+        hint="give a shader file's path or GLSL source text, or leave the argument out",
+    )
 
 
 @dataclass
