@@ -15,7 +15,7 @@ from typing import TYPE_CHECKING, TypedDict
 
 import numpy as np
 
-from shaderworks.errors import InputError
+from shaderworks.errors import InputError, did_you_mean
 from shaderworks.gl import draw as gl_draw
 from shaderworks.gl.context import get_context
 from shaderworks.gl.feedback import Capture, run_capture
@@ -30,6 +30,7 @@ from shaderworks.scene.frame import FrameMatrices, FrameState
 from shaderworks.scene.light import Light
 from shaderworks.scene.mesh import Mesh
 from shaderworks.scene.mesh import load_mesh as _load_mesh
+from shaderworks.vocabulary import BLEND_MODES, CULL_MODES
 
 if TYPE_CHECKING:
     from typing_extensions import Unpack
@@ -128,6 +129,13 @@ class DrawOptions(TypedDict, total=False):
     project_root: Path | None
 
 
+DRAW_OPTIONS: tuple[str, ...] = tuple(DrawOptions.__annotations__)
+
+
+class OptionError(InputError, TypeError):
+    """An unknown keyword option (a TypeError too, as Python raises for unknown keywords)."""
+
+
 def make_draw(
     vertex: ShaderArg = None,
     fragment: ShaderArg = None,
@@ -171,6 +179,18 @@ def make_draw(
     from shaderworks.scene.primitives import check_primitive
 
     primitive = check_primitive(primitive, place="primitive")
+    uniforms = _mapping(uniforms, "uniforms")
+    defines = _mapping(defines, "defines")
+    model = _model_matrix(model)
+    lights = _lights(lights)
+    clear = _clear_color(clear)
+    time = _finite(time, "time")
+    frame = _whole(frame, "frame", minimum=0)
+    point_size = _finite(point_size, "point_size", positive=True)
+    cull = _choice(cull, "cull", CULL_MODES)
+    blend = _choice(blend, "blend", BLEND_MODES)
+    if depth_test is not None and not isinstance(depth_test, bool):
+        raise InputError(f"depth_test: expected True, False or None, got {depth_test!r}")
     request = request_from(
         vertex=_shader(vertex),
         geometry=_shader(geometry),
@@ -212,6 +232,102 @@ def make_draw(
         time=time,
         frame=frame,
     )
+
+
+def _mapping(value: object, name: str) -> Mapping[str, object] | None:
+    if value is None or isinstance(value, Mapping):
+        return value
+    raise InputError(
+        f"{name}: expected a mapping of names to values, got {type(value).__name__}",
+        hint=f"{name}={{'Name': value}}",
+    )
+
+
+def _model_matrix(value: object) -> np.ndarray | None:
+    if value is None:
+        return None
+    try:
+        matrix = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise InputError(f"model: expected a 4x4 matrix of numbers, got {value!r}") from None
+    if matrix.shape != (4, 4):
+        raise InputError(
+            f"model: expected a 4x4 matrix, got shape {matrix.shape}",
+            hint="embed a 3x3 rotation: m = np.eye(4); m[:3, :3] = r",
+        )
+    if not np.isfinite(matrix).all():
+        raise InputError("model: the matrix holds NaN or infinity")
+    return matrix.astype(np.float32)
+
+
+def _lights(value: object) -> Sequence[Light]:
+    if isinstance(value, Light):
+        return (value,)
+    if isinstance(value, str) or not isinstance(value, Sequence):
+        raise InputError(f"lights: expected a list of Light, got {type(value).__name__}")
+    for item in value:
+        if not isinstance(item, Light):
+            raise InputError(
+                f"lights: {item!r} is not a Light",
+                hint="lights=[sw.Light(position=(2, 4, 3))]",
+            )
+    return value
+
+
+def _clear_color(value: object) -> tuple[float, float, float, float] | None:
+    if value is None:
+        return None
+    from shaderworks.uniform_values import coerce_uniform
+
+    items: object = (
+        coerce_uniform("clear", value, "vec4", place="clear") if isinstance(value, str) else value
+    )
+    try:
+        numbers = [float(v) for v in items]  # type: ignore[attr-defined]  # checked below
+    except (TypeError, ValueError):
+        raise InputError(f"clear: expected an RGBA colour or None, got {value!r}") from None
+    if len(numbers) == 3:
+        numbers.append(1.0)
+    if len(numbers) != 4:
+        raise InputError(f"clear: expected 3 or 4 numbers, got {len(numbers)}")
+    if not all(np.isfinite(numbers)):
+        raise InputError(f"clear: {value!r} holds NaN or infinity")
+    return (numbers[0], numbers[1], numbers[2], numbers[3])
+
+
+def _finite(value: object, name: str, *, positive: bool = False) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float | np.number):
+        raise InputError(f"{name}: expected a number, got {value!r}")
+    number = float(value)
+    if not np.isfinite(number) or (positive and number <= 0):
+        raise InputError(
+            f"{name}: {value!r} must be a finite number" + (" > 0" if positive else "")
+        )
+    return number
+
+
+def _whole(value: object, name: str, *, minimum: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, int | np.integer):
+        raise InputError(f"{name}: expected a whole number, got {value!r}")
+    if int(value) < minimum:
+        raise InputError(f"{name}: {value} is below {minimum}")
+    return int(value)
+
+
+def _choice(value: object, name: str, accepted: Sequence[str]) -> str:
+    text = str(value).strip().lower() if isinstance(value, str) else value
+    if text not in accepted:
+        hint = did_you_mean(str(value), list(accepted)) or "use one of " + ", ".join(accepted)
+        raise InputError(f"{name}: unknown value {value!r}", hint=hint)
+    return str(text)
+
+
+def _known_options(options: Mapping[str, object], allowed: Sequence[str]) -> None:
+    """Unknown keywords as a clear error (also a TypeError, as Python would raise)."""
+    for name in options:
+        if name not in allowed:
+            hint = did_you_mean(name, list(allowed)) or "options: " + ", ".join(sorted(allowed))
+            raise OptionError(f"unknown option {name!r}", hint=hint)
 
 
 def _sampler_textures(compiled: CompiledProgram, uniforms: Mapping[str, object]) -> dict:
@@ -314,6 +430,7 @@ def render(
     ``lights``, ``time``, ``frame``, ``clear``, ``depth_test``, ``cull``, ``blend``,
     ``output_primitive`` and ``max_vertices`` (legacy geometry shaders).
     """
+    _known_options(options, DRAW_OPTIONS)
     spec = make_draw(vertex, fragment, geometry, **options)
     with Renderer(spec) as renderer:
         return renderer.frame()
@@ -332,8 +449,15 @@ def capture(
     Returns a dict of arrays (one row per captured vertex, in emission order; strips arrive
     as separate primitives) with ``.primitives``, the number of primitives written.
     """
+    _known_options(options, DRAW_OPTIONS)
+    if isinstance(varyings, str) or not isinstance(varyings, Sequence):
+        raise InputError(
+            f"varyings: expected a list of output names, got {varyings!r}",
+            hint=f"varyings=[{varyings!r}]" if isinstance(varyings, str) else None,
+        )
     if not varyings:
         raise InputError("capture needs at least one varying name", hint="varyings=['gl_Position']")
+    instances = _whole(instances, "instances", minimum=1)
     options.setdefault("primitive", "points")
     spec = make_draw(vertex, None, geometry, varyings=varyings, need_fragment=False, **options)
     compiled = build_program(spec.request)
@@ -357,6 +481,7 @@ def check(
     **options: Unpack[DrawOptions],
 ) -> CompiledProgram:
     """Compile and link only; raises :class:`~shaderworks.errors.GLSLError` on failure."""
+    _known_options(options, DRAW_OPTIONS)
     options.setdefault("mesh", "quad")
     spec = make_draw(vertex, fragment, geometry, **options)
     get_context()

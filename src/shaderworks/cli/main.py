@@ -6,6 +6,7 @@ User errors print one clear message and exit with status 2; ``--debug`` shows th
 from __future__ import annotations
 
 import argparse
+import faulthandler
 import sys
 import warnings
 from collections.abc import Sequence
@@ -374,6 +375,10 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
+    # A crash inside the OpenGL driver kills the process; the fault handler still prints the
+    # stack, whose innermost frame names the shader files being compiled (gl/program.py).
+    if not faulthandler.is_enabled() and sys.stderr is not None:
+        faulthandler.enable()
     args_list = list(sys.argv[1:] if argv is None else argv)
     debug = "--debug" in args_list
     if debug:  # accepted anywhere on the line, not only before the command

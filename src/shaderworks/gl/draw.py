@@ -10,7 +10,7 @@ from dataclasses import dataclass
 import moderngl
 import numpy as np
 
-from shaderworks.errors import InputError, UniformError, did_you_mean
+from shaderworks.errors import InputError, MeshError, UniformError, did_you_mean
 from shaderworks.gl.context import get_context
 from shaderworks.gl.gltypes import is_sampler
 from shaderworks.gl.program import CompiledProgram
@@ -138,7 +138,8 @@ class MeshBuffers:
                 data = np.arange(mesh.vertex_count, dtype=np.uint32)
             else:
                 data = np.ascontiguousarray(index_buffer(mesh, primitive), dtype=np.uint32)
-            buffer = self._ctx.buffer(data.tobytes())
+            # GL buffers cannot be empty; an empty index list is refused by vertex_array()
+            buffer = self._ctx.buffer(data.tobytes() or bytes(4))
             self.indices[primitive] = buffer
             self.counts[primitive] = int(data.size)
         return buffer, self.counts[primitive]
@@ -196,6 +197,10 @@ def vertex_array(
     # the entry holds the program (so its id is not reused) and the mesh weakly
     if cached is not None and cached[2]() is mesh and cached[0].program is compiled.program:
         return cached[0], cached[1]
+    if mesh.vertex_count == 0:
+        raise MeshError(
+            "the mesh has no vertices", place=f"mesh {mesh.name!r}", hint="give it positions"
+        )
     buffers = mesh_buffers(mesh)
     content = []
     for name, attribute in compiled.attributes.items():
@@ -204,6 +209,12 @@ def vertex_array(
         array = _attribute_source(name, attribute)
         content.append((buffers.vbo(array), _ARRAY_FORMATS[array], name))
     index, count = buffers.index(primitive)
+    if count == 0:
+        raise MeshError(
+            f"the mesh has nothing to draw as {primitive} ({mesh.triangle_count} triangles)",
+            place=f"mesh {mesh.name!r}",
+            hint="give it triangles (indices), or draw its vertices as points",
+        )
     vao = get_context().vertex_array(compiled.program, content, index, index_element_size=4)
     cache.put(key, (vao, count, weakref.ref(mesh)))
     return vao, count

@@ -10,9 +10,11 @@ import hashlib
 import os
 import re
 import time
-from collections.abc import Mapping, Sequence
+import types
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any, TypeVar
 
 import moderngl
 
@@ -30,6 +32,7 @@ from shaderworks.glsl.diagnostics import (
     map_diagnostics,
     parse_log,
 )
+from shaderworks.glsl.limits import check_compile_limits
 from shaderworks.glsl.preprocessor import active_code
 from shaderworks.glsl.source import (
     LineOrigin,
@@ -42,6 +45,8 @@ from shaderworks.glsl.source import (
     stages_in,
 )
 from shaderworks.vocabulary import STAGES
+
+T = TypeVar("T")
 
 _MODERNGL_STAGE = {
     "vertex_shader": "vertex",
@@ -420,14 +425,36 @@ def _split_moderngl_error(message: str) -> list[tuple[str | None, str]]:
     return parts
 
 
+def _link(ctx: moderngl.Context, **sources: Any) -> moderngl.Program:
+    return ctx.program(**sources)
+
+
+def _labelled(function: Callable[..., T], stages: Mapping[Stage, StageSource]) -> Callable[..., T]:
+    """``function`` under a name that says which shaders it compiles.
+
+    Nothing in Python survives a crash inside the driver's compiler, but the fault handler
+    (the CLI enables it) prints the frames on the stack: this one then reads
+    ``File "main.frag, <fullscreen.vert>", line 1 in <the OpenGL driver compiling ...>``.
+    """
+    names = ", ".join(dict.fromkeys(s.name for s in stages.values()))
+    code = function.__code__.replace(
+        co_filename=names, co_name="<the OpenGL driver compiling these shaders>", co_firstlineno=1
+    )
+    return types.FunctionType(code, function.__globals__, function.__name__)
+
+
 def _compile(request: ProgramRequest, stages: dict[Stage, StageSource]) -> CompiledProgram:
     renamed: dict[str, str] = {}
     for stage in stages.values():
         renamed.update(stage.renamed)
     ctx = get_context()
+    for stage in stages.values():
+        check_compile_limits(stage.text, stage.name, stage.origin)
     geometry = stages.get("geometry")
+    link = _labelled(_link, stages)
     try:
-        program = ctx.program(
+        program = link(
+            ctx,
             vertex_shader=stages["vertex"].text,
             geometry_shader=geometry.text if geometry else None,
             fragment_shader=stages["fragment"].text if "fragment" in stages else None,

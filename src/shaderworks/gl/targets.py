@@ -211,18 +211,80 @@ class _TextureDeletion:
         _gl_function("glDeleteTextures")(1, ctypes.byref(handle))
 
 
-def check_size(size: Sequence[int], *, place: str = "size") -> tuple[int, int]:
-    """Validate a (width, height) pair against what the driver can render."""
-    try:
-        width, height = (int(size[0]), int(size[1]))
-    except (TypeError, ValueError, IndexError):
-        raise InputError(f"{place}: expected width and height, got {size!r}") from None
-    if not (1 <= width <= MAX_SIZE and 1 <= height <= MAX_SIZE):
+def check_size(size: object, *, place: str = "size") -> tuple[int, int]:
+    """Validate a (width, height) pair of whole numbers against what can be rendered.
+
+    The limit is :data:`~shaderworks.vocabulary.MAX_SIZE` and, once a context exists, the
+    driver's ``GL_MAX_TEXTURE_SIZE`` and ``GL_MAX_VIEWPORT_DIMS``.
+    """
+    if isinstance(size, str | bytes) or not isinstance(size, Sequence | np.ndarray):
+        raise InputError(
+            f"{place}: expected (width, height), got {size!r}",
+            hint="give two whole numbers, e.g. size=(640, 480)",
+        )
+    if len(size) != 2:
+        raise InputError(f"{place}: expected (width, height), got {len(size)} values: {size!r}")
+    numbers = []
+    for value in size:
+        whole = isinstance(value, int | np.integer) and not isinstance(value, bool)
+        if not whole and isinstance(value, float | np.floating) and float(value).is_integer():
+            whole = True
+        if not whole:
+            raise InputError(
+                f"{place}: {value!r} is not a whole number of pixels",
+                hint="give two whole numbers, e.g. size=(640, 480)",
+            )
+        numbers.append(int(value))
+    width, height = numbers
+    limit = _driver_size_limit()
+    if not (1 <= width <= limit and 1 <= height <= limit):
         raise InputError(
             f"{place}: {width}x{height} is not a renderable size",
-            hint=f"width and height must each be between 1 and {MAX_SIZE}",
+            hint=f"width and height must each be between 1 and {limit}",
         )
     return width, height
+
+
+def _driver_size_limit() -> int:
+    """MAX_SIZE, lowered to the driver's texture and viewport limits when a context exists."""
+    if not session().started:
+        return MAX_SIZE
+    limits = get_context().info
+    candidates = [MAX_SIZE]
+    texture = limits.get("GL_MAX_TEXTURE_SIZE")
+    if isinstance(texture, int) and texture > 0:
+        candidates.append(texture)
+    viewport = limits.get("GL_MAX_VIEWPORT_DIMS")
+    if isinstance(viewport, tuple) and viewport:
+        candidates.append(int(min(viewport)))
+    return min(candidates)
+
+
+def _available_memory() -> int | None:
+    """MemAvailable from /proc/meminfo in bytes (None where unknown)."""
+    try:
+        with open("/proc/meminfo", encoding="ascii") as meminfo:
+            for line in meminfo:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except (OSError, ValueError, IndexError):
+        return None
+    return None
+
+
+def _check_memory(name: str, size: tuple[int, int], layers: int, nbytes: int) -> None:
+    """Refuse a target that cannot fit in memory before the driver is asked for it."""
+    available = _available_memory()
+    # llvmpipe keeps targets in system memory; a read-back needs a second copy on top
+    if available is not None and 2 * nbytes > available:
+        gib = 1024**3
+        raise InputError(
+            f"target {name!r} of {size[0]}x{size[1]}"
+            + (f"x{layers} layers" if layers > 1 else "")
+            + f" needs {nbytes / gib:.1f} GiB (twice that to read it back), more than the "
+            f"{available / gib:.1f} GiB of memory available",
+            hint="render smaller (--size), or use an 8-bit or 16-bit format (rgba8, rgba16f)",
+        )
 
 
 @dataclass
@@ -267,10 +329,33 @@ class RenderTarget:
         self.layers = int(layers)
         self.cube = bool(cube)
         self.attachments: list[Attachment] = []
-        for attachment_name, fmt in colors:
+        self.depth: moderngl.Texture | _LayeredDepth | None = None
+        for _, fmt in colors:
             if fmt not in COLOR_FORMATS:
                 accepted = ", ".join(COLOR_FORMATS)
                 raise InputError(f"unknown colour format {fmt!r}", hint=f"use one of {accepted}")
+        texel = sum(COLOR_FORMATS[f].components * int(COLOR_FORMATS[f].dtype[1]) for _, f in colors)
+        _check_memory(
+            name, self.size, self.layers, self.size[0] * self.size[1] * self.layers * (texel + 4)
+        )
+        try:
+            self._allocate(ctx, colors, depth)
+        except moderngl.Error as exc:
+            self.release_partial()
+            raise InputError(
+                f"the driver cannot allocate target {name!r} of {self.size[0]}x{self.size[1]}"
+                + (f"x{self.layers} layers" if self.layered else "")
+                + f" ({', '.join(f for _, f in colors)}): {exc}",
+                hint="render smaller, or use an 8-bit or 16-bit format (rgba8, rgba16f); "
+                "`shaderworks doctor` shows the driver's limits",
+            ) from None
+        self._cube_maps: dict[str, moderngl.TextureCube] = {}
+        self._cube_stale: set[str] = set()
+
+    def _allocate(
+        self, ctx: moderngl.Context, colors: Sequence[tuple[str, str]], depth: bool
+    ) -> None:
+        for attachment_name, fmt in colors:
             components, dtype = COLOR_FORMATS[fmt]
             texture: moderngl.Texture | moderngl.TextureArray
             if self.layered:
@@ -280,7 +365,6 @@ class RenderTarget:
             texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
             texture.repeat_x = texture.repeat_y = False
             self.attachments.append(Attachment(attachment_name, fmt, texture))
-        self.depth: moderngl.Texture | _LayeredDepth | None = None
         if self.layered:
             # moderngl attaches texture arrays layered (glFramebufferTexture); the depth
             # array is attached the same way by hand, so layer selection covers depth too.
@@ -298,8 +382,19 @@ class RenderTarget:
                 color_attachments=[a.texture for a in self.attachments],
                 depth_attachment=self.depth,
             )
-        self._cube_maps: dict[str, moderngl.TextureCube] = {}
-        self._cube_stale: set[str] = set()
+
+    def release_partial(self) -> None:
+        """Free what a failed allocation made (the GL objects nothing else holds)."""
+        for attachment in getattr(self, "attachments", []):
+            attachment.texture.release()
+        depth = getattr(self, "depth", None)
+        if depth is not None:
+            depth.release()
+        framebuffer = getattr(self, "_framebuffer", None)
+        if framebuffer is not None:
+            parking_framebuffer().use()
+            framebuffer.release()
+        get_context().error  # noqa: B018  # reading the error clears it: leave none pending
 
     @property
     def color_formats(self) -> list[tuple[str, str]]:

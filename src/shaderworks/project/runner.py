@@ -35,7 +35,7 @@ from shaderworks.errors import InputError, ProjectError, UniformError, did_you_m
 from shaderworks.gl import draw as gl_draw
 from shaderworks.gl.feedback import Capture, run_capture
 from shaderworks.gl.program import CompiledProgram, build_program, request_from
-from shaderworks.gl.targets import RenderTarget
+from shaderworks.gl.targets import RenderTarget, check_size
 from shaderworks.gl.textures import (
     cube_faces_from_equirect,
     texture_2d,
@@ -136,7 +136,7 @@ class ProjectRunner:
         """Load and validate ``path`` (a folder or its shaderworks.toml)."""
         project = load_project(Path(path))
         if size is not None:
-            project = resize_project(project, size)
+            project = resize_project(project, check_size(size))
         return cls(project, **options)  # type: ignore[arg-type]
 
     @property
