@@ -82,6 +82,9 @@ SCREEN = "screen"
 BUILTIN_MESHES: tuple[str, ...] = (*_SCENE_MESHES, NO_MESH)
 """Mesh names that are not files. "quad" is the fullscreen quad, "none" draws no attributes."""
 MAX_INT = 2**31 - 1
+MAX_VERTEX_COUNT = 2**20
+"""Most vertices a ``mesh = "none"`` pass draws: its dummy vertex arrays (48 bytes a
+vertex, plus the work of building them) take about 300 MB at this count."""
 
 _IDENT = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
 _NAME = re.compile(r"[A-Za-z_][A-Za-z0-9_-]*")  # pass, target, texture names: no dots
@@ -1012,8 +1015,8 @@ class PassTable(_Table):
     vertex_count: int | None = Field(
         default=None,
         ge=1,
-        le=MAX_INT,
-        description='Vertices to draw with mesh = "none".',
+        le=MAX_VERTEX_COUNT,
+        description=f'Vertices to draw with mesh = "none" (at most {MAX_VERTEX_COUNT:,}).',
         examples=[3],
     )
     instances: int = Field(

@@ -130,7 +130,9 @@ Design notes (additions to the first draft of the format):
 from __future__ import annotations
 
 import math
+import os
 import re
+import stat
 import sys
 from collections.abc import Mapping
 from dataclasses import dataclass, field
@@ -416,39 +418,103 @@ class Project:
 # -- loading -----------------------------------------------------------------------
 
 
+# Shader file suffixes (stage -> suffixes): a path like these given as a project is a shader.
+_SHADER_SUFFIXES: dict[str, tuple[str, ...]] = {
+    "vertex": (".vert", ".vs", ".vsh"),
+    "geometry": (".geom", ".gs", ".gsh"),
+    "fragment": (".frag", ".fs", ".fsh"),
+    "shader": (".glsl",),
+}
+MAX_PROJECT_FILE_BYTES = 8 * 1024 * 1024
+"""Largest project file read: a shaderworks.toml is a few KB of text."""
+
+_PROJECT_HINT = (
+    f"give a project folder (one with {PROJECT_FILE}) or its .toml file; "
+    "`shaderworks new NAME` creates one"
+)
+
+
+def _stage_of(path: Path) -> str | None:
+    """The render option a shader file of this suffix goes to, or None."""
+    suffix = path.suffix.lower()
+    return next((k for k, v in _SHADER_SUFFIXES.items() if suffix in v), None)
+
+
+def _not_a_project(path: Path, why: str) -> ProjectError:
+    """A file given as a project that is not one: say so, and what the file may be for."""
+    stage = _stage_of(path)
+    if stage is not None:
+        return ProjectError(
+            f"is a shader file, not a project ({why})",
+            place=str(path),
+            hint=f"render a shader with `shaderworks render --{stage} {path}` "
+            f"(Python: sw.render({stage}={str(path)!r})); a project is a folder with "
+            f"{PROJECT_FILE}",
+        )
+    return ProjectError(f"is not a project file ({why})", place=str(path), hint=_PROJECT_HINT)
+
+
 def load_project(path: str | Path) -> Project:
     """Read and validate a project from its folder or its ``.toml`` file.
 
+    A path that is not a project (a shader file, a picture, a folder without
+    ``shaderworks.toml``) is refused with what it seems to be and what to give instead.
+
     Raises:
-        InputError: the folder or file does not exist.
-        ProjectError: the file is not valid TOML or does not match the schema.
+        InputError: the folder or file does not exist or cannot be read.
+        ProjectError: the file is not a project, not valid TOML or does not match the schema.
     """
     path = Path(path)
     file = path / PROJECT_FILE if path.is_dir() else path
-    if not file.is_file():
+    try:
+        info = os.stat(file)
+    except OSError:
+        info = None
+    if info is None or not stat.S_ISREG(info.st_mode):
+        hint = _PROJECT_HINT
         if path.is_dir():
             message = f"no {PROJECT_FILE} in this folder"
-        elif path.exists():
-            message = "is not a file"
+            shaders = sorted(p for p in path.iterdir() if _stage_of(p) is not None)
+            if shaders:
+                hint += (
+                    f"; to render a shader in it: shaderworks render --{_stage_of(shaders[0])} "
+                    f"{shaders[0]}"
+                )
+        elif info is not None:
+            message = "is not a regular file (a named pipe or device?), not a project"
         else:
-            message = "not found"
-        raise InputError(
-            message,
-            place=str(path),
-            hint=f"give a project folder (one with {PROJECT_FILE}) or its .toml file; "
-            "`shaderworks new NAME` creates one",
-        )
+            message = "project folder or file not found"
+        raise InputError(message, place=str(path), hint=hint)
+    if _stage_of(file) is not None:  # GLSL, even when it happens to parse as TOML
+        raise _not_a_project(path, "GLSL source, by its suffix")
     file = file.resolve()
+    if info.st_size > MAX_PROJECT_FILE_BYTES:
+        raise _not_a_project(
+            path, f"{info.st_size:,} bytes; a project file is a few KB of TOML text"
+        )
     try:
-        text = file.read_text(encoding="utf-8-sig")  # -sig: tolerate a BOM from Windows editors
+        with file.open("rb") as handle:
+            raw = handle.read(MAX_PROJECT_FILE_BYTES + 1)
+    except OSError as exc:
+        raise InputError(f"cannot read: {exc.strerror}", place=str(file)) from exc
+    named_toml = file.suffix.lower() == ".toml"
+    if b"\0" in raw and not named_toml:
+        raise _not_a_project(path, "it is a binary file")
+    try:
+        text = raw.decode("utf-8-sig")  # -sig: tolerate a BOM from Windows editors
     except UnicodeDecodeError as exc:
+        if not named_toml:
+            raise _not_a_project(path, "it is not UTF-8 text") from None
         raise ProjectError(
             f"is not UTF-8 text ({exc.reason} at byte {exc.start})",
             place=str(file),
             hint="save the file as UTF-8",
         ) from exc
-    except OSError as exc:
-        raise InputError(f"cannot read: {exc.strerror}", place=str(file)) from exc
+    if not named_toml:
+        try:
+            tomllib.loads(text)
+        except tomllib.TOMLDecodeError:
+            raise _not_a_project(path, "it is not TOML") from None
     data = parse_toml(text, file)
     return resolve(_fmt.validate(data, file), file)
 
