@@ -34,6 +34,7 @@ import numpy as np
 from shaderworks.errors import InputError, ProjectError, UniformError, did_you_mean
 from shaderworks.gl import draw as gl_draw
 from shaderworks.gl.feedback import Capture, run_capture
+from shaderworks.gl.gltypes import is_sampler
 from shaderworks.gl.program import CompiledProgram, build_program, request_from
 from shaderworks.gl.targets import RenderTarget, check_size
 from shaderworks.gl.textures import (
@@ -41,6 +42,7 @@ from shaderworks.gl.textures import (
     texture_2d,
     texture_3d,
     texture_cube,
+    texture_for_sampler,
 )
 from shaderworks.image import Image, as_image
 from shaderworks.io.images import load_texture_image, load_texture_volume
@@ -49,6 +51,7 @@ from shaderworks.scene.camera import Camera, parse_camera, perspective
 from shaderworks.scene.frame import FrameMatrices, FrameState
 from shaderworks.scene.light import Light
 from shaderworks.scene.mesh import Mesh, load_mesh
+from shaderworks.uniform_values import coerce_uniform
 
 CUBE_FACES: tuple[tuple[str, tuple[float, float, float], tuple[float, float, float]], ...] = (
     ("+x", (1.0, 0.0, 0.0), (0.0, -1.0, 0.0)),
@@ -234,22 +237,68 @@ class ProjectRunner:
     def texture(self, name: str) -> object:
         texture = self._textures.get(name)
         if texture is None:
-            spec = self.project.textures[name]
             place = f"{self.project.file}: textures.{name}"
-            if spec.kind == "2d":
-                data = load_texture_image(spec.file)  # type: ignore[arg-type]
-                texture = texture_2d(data, filter=spec.filter, wrap=spec.wrap, place=place)
-            elif spec.kind == "3d":
-                data = load_texture_volume(spec.file)  # type: ignore[arg-type]
-                texture = texture_3d(data, filter=spec.filter, wrap=spec.wrap, place=place)
-            elif spec.is_equirect:
-                faces = cube_faces_from_equirect(load_texture_image(spec.file))  # type: ignore[arg-type]
-                texture = texture_cube(faces, filter=spec.filter, place=place)
-            else:
-                faces = [load_texture_image(face) for face in spec.faces]
-                texture = texture_cube(faces, filter=spec.filter, place=place)
+            try:
+                texture = self._load_texture(name, place)
+            except InputError as exc:
+                if exc.place == place:
+                    raise
+                # the key path first, then the file the loader named
+                message = f"{exc.place}: {exc.message}" if exc.place else exc.message
+                raise InputError(message, place=place, hint=exc.hint) from None
             self._textures[name] = texture
         return texture
+
+    def _load_texture(self, name: str, place: str) -> object:
+        """Texture ``name`` of the project's ``[textures]``, made from its file(s)."""
+        spec = self.project.textures[name]
+        if spec.kind == "2d":
+            data = load_texture_image(spec.file)  # type: ignore[arg-type]
+            return texture_2d(data, filter=spec.filter, wrap=spec.wrap, place=place)
+        if spec.kind == "3d":
+            data = load_texture_volume(spec.file)  # type: ignore[arg-type]
+            return texture_3d(data, filter=spec.filter, wrap=spec.wrap, place=place)
+        if spec.is_equirect:
+            faces = cube_faces_from_equirect(load_texture_image(spec.file))  # type: ignore[arg-type]
+            return texture_cube(faces, filter=spec.filter, place=place)
+        faces = [load_texture_image(face) for face in spec.faces]
+        return texture_cube(faces, filter=spec.filter, place=place)
+
+    def _file_samplers(
+        self,
+        render_pass: Pass,
+        compiled: CompiledProgram,
+        values: Mapping[str, object],
+        places: Mapping[str, str],
+    ) -> dict[str, object]:
+        """Sampler uniforms given a file path, in ``[uniforms]``, a pass's ``uniforms`` or
+        ``--set``: the texture their GLSL type samples (a cube map for ``samplerCube``).
+
+        The pass's ``inputs`` bind a sampler unless ``--set`` names it (the command line
+        wins). Relative paths start in the project folder, those from ``--set`` in the
+        current folder.
+        """
+        bound: dict[str, object] = {}
+        for name, value in values.items():
+            if not isinstance(value, str | os.PathLike):
+                continue
+            info = compiled.uniforms.get(compiled.renamed.get(name, name))
+            if info is None or not is_sampler(info.glsl_type):
+                continue
+            place = places.get(name, f"{self.project.file}: {render_pass.key}")
+            from_cli = place == "--set"
+            if name in render_pass.inputs and not from_cli:
+                continue
+            path = coerce_uniform(
+                name,
+                value,
+                info.glsl_type,
+                info.array_length,
+                place=place,
+                base_dir=None if from_cli else self.project.root,
+            )
+            bound[name] = texture_for_sampler(str(path), info.glsl_type, place=place)
+        return bound
 
     # -- rendering ------------------------------------------------------------------
 
@@ -403,6 +452,7 @@ class ProjectRunner:
             model = render_pass.model.matrix()
             pass_state = replace(state, model=model)
             uniforms, places = self._uniforms(render_pass, compiled)
+            file_textures = self._file_samplers(render_pass, compiled, uniforms, places)
             if self.project.targets[render_pass.target].cube:
                 pass_state = self._cube_pass(render_pass, compiled, pass_state, uniforms, places)
             matrices = FrameMatrices(pass_state)
@@ -414,7 +464,7 @@ class ProjectRunner:
                     render_pass.primitive,
                     matrices=matrices,
                     uniforms=uniforms,
-                    textures=self._inputs(render_pass),  # type: ignore[arg-type]
+                    textures={**self._inputs(render_pass), **file_textures},  # type: ignore[arg-type]
                     place=place,
                     places=places,
                     instances=render_pass.instances,
@@ -436,7 +486,7 @@ class ProjectRunner:
                 ),
                 matrices=matrices,
                 uniforms=uniforms,
-                textures=self._inputs(render_pass),  # type: ignore[arg-type]
+                textures={**self._inputs(render_pass), **file_textures},  # type: ignore[arg-type]
                 place=place,
                 places=places,
                 instances=render_pass.instances,
