@@ -134,13 +134,20 @@ class ProjectRunner:
         path: str | os.PathLike[str],
         *,
         size: tuple[int, int] | None = None,
-        **options: object,
+        uniforms: Mapping[str, object] | None = None,
+        defines: Mapping[str, object] | None = None,
+        camera: Camera | str | None = None,
+        turntable: bool | None = None,
     ) -> ProjectRunner:
-        """Load and validate ``path`` (a folder or its shaderworks.toml)."""
+        """Load and validate ``path`` (a folder or its shaderworks.toml).
+
+        ``size`` renders at another output size; ``uniforms`` and ``defines`` override the
+        project's; ``camera`` and ``turntable`` replace its camera.
+        """
         project = load_project(Path(path))
         if size is not None:
             project = resize_project(project, check_size(size))
-        return cls(project, **options)  # type: ignore[arg-type]
+        return cls(project, uniforms=uniforms, defines=defines, camera=camera, turntable=turntable)
 
     @property
     def frames(self) -> int:
@@ -241,11 +248,7 @@ class ProjectRunner:
             try:
                 texture = self._load_texture(name, place)
             except InputError as exc:
-                if exc.place == place:
-                    raise
-                # the key path first, then the file the loader named
-                message = f"{exc.place}: {exc.message}" if exc.place else exc.message
-                raise InputError(message, place=place, hint=exc.hint) from None
+                raise _placed(exc, place) from None
             self._textures[name] = texture
         return texture
 
@@ -297,7 +300,10 @@ class ProjectRunner:
                 place=place,
                 base_dir=None if from_cli else self.project.root,
             )
-            bound[name] = texture_for_sampler(str(path), info.glsl_type, place=place)
+            try:
+                bound[name] = texture_for_sampler(str(path), info.glsl_type, place=place)
+            except InputError as exc:
+                raise _placed(exc, place) from None
         return bound
 
     # -- rendering ------------------------------------------------------------------
@@ -518,6 +524,14 @@ class ProjectRunner:
         return self.read()
 
 
+def _placed(exc: InputError, place: str) -> InputError:
+    """``exc`` placed at a project key path, the file the loader named kept in the message."""
+    if exc.place == place:
+        return exc
+    message = f"{exc.place}: {exc.message}" if exc.place else exc.message
+    return type(exc)(message, place=place, hint=exc.hint)
+
+
 def resize_project(project: Project, size: tuple[int, int]) -> Project:
     """The same project at another output size (targets that follow the screen follow it)."""
     old = project.size
@@ -530,9 +544,24 @@ def resize_project(project: Project, size: tuple[int, int]) -> Project:
     return replace(project, size=new_size, targets=targets)
 
 
-def render_project(path: str | os.PathLike[str], *, frame: int = 0, **options: object) -> Image:
-    """Render one frame of a project folder and return its output image."""
-    return ProjectRunner.open(path, **options).render_frame(frame)  # type: ignore[arg-type]
+def render_project(
+    path: str | os.PathLike[str],
+    *,
+    frame: int = 0,
+    size: tuple[int, int] | None = None,
+    uniforms: Mapping[str, object] | None = None,
+    defines: Mapping[str, object] | None = None,
+    camera: Camera | str | None = None,
+    turntable: bool | None = None,
+) -> Image:
+    """Render one frame of a project folder and return its output image (float32 H x W x 4).
+
+    The options are :meth:`ProjectRunner.open`'s.
+    """
+    runner = ProjectRunner.open(
+        path, size=size, uniforms=uniforms, defines=defines, camera=camera, turntable=turntable
+    )
+    return runner.render_frame(frame)
 
 
 __all__ = [
