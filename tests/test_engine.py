@@ -341,3 +341,122 @@ def test_geometry_layout_check_ignores_inactive_code(gl) -> None:
     )
     with pytest.raises(sw.GLSLError, match="max_vertices"):
         sw.check(vertex=FLAT_VERT, geometry=geometry, fragment=WHITE_FRAG, primitive="points")
+
+
+# -- found in review: keys, lifetimes and threads ----------------------------------------
+
+
+def test_the_same_relative_name_in_another_folder_is_another_program(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, gl
+) -> None:
+    for folder, red in (("a", 1.0), ("b", 0.0)):
+        (tmp_path / folder).mkdir()
+        (tmp_path / folder / "main.frag").write_text(COLOR_FRAG)
+        _color_include(tmp_path / folder, red)
+    monkeypatch.chdir(tmp_path / "a")
+    first = sw.render(fragment="main.frag", size=(2, 2))
+    monkeypatch.chdir(tmp_path / "b")
+    second = sw.render(fragment="main.frag", size=(2, 2))
+    inline = sw.render(fragment=COLOR_FRAG, size=(2, 2))  # includes from the working folder
+    assert (first[0, 0, 0], second[0, 0, 0], inline[0, 0, 0]) == pytest.approx((1, 0, 0))
+
+
+def test_a_closer_include_created_later_wins(tmp_path: Path, gl) -> None:
+    (tmp_path / "sub").mkdir()
+    _color_include(tmp_path, 1.0)  # found at the project root at first
+    (tmp_path / "sub" / "a.glsl").write_text('#include "color.glsl"\n')
+    fragment = (
+        '#version 330 core\n#include "sub/a.glsl"\nout vec4 c;\nvoid main() { c = shade(); }\n'
+    )
+    first = sw.render(fragment=fragment, size=(2, 2), project_root=tmp_path)
+    _color_include(tmp_path / "sub", 0.5)  # now next to the including file: it wins
+    second = sw.render(fragment=fragment, size=(2, 2), project_root=tmp_path)
+    assert (first[0, 0, 0], second[0, 0, 0]) == pytest.approx((1.0, 0.5))
+
+
+def test_the_default_camera_does_not_keep_meshes_alive(gl) -> None:
+    import gc
+    import weakref
+
+    mesh = sw.load_mesh("sphere", segments=7)
+    sw.render(vertex=FLAT_VERT, fragment=WHITE_FRAG, mesh=mesh.replace(name="x"), size=(2, 2))
+    probe = mesh.replace(name="probe")
+    ref = weakref.ref(probe)
+    sw.render(vertex=FLAT_VERT, fragment=WHITE_FRAG, mesh=probe, size=(2, 2))
+    del probe
+    gc.collect()
+    assert ref() is None
+
+
+def test_frozen_mesh_arrays_cannot_be_made_writeable_again() -> None:
+    positions = sw.load_mesh("cube").positions
+    with pytest.raises(ValueError):
+        positions.flags.writeable = True
+
+
+def test_a_finished_owner_thread_lets_go_of_the_context(gl) -> None:
+    results: list[float] = []
+
+    def render_once() -> None:
+        results.append(float(sw.render(fragment=WHITE_FRAG, size=(2, 2))[0, 0, 0]))
+
+    with sw.GLWorker():  # hand the context away from the test's thread...
+        pass
+    thread = threading.Thread(target=render_once, name="short-lived")
+    thread.start()  # ...to a thread that takes it and ends without letting go
+    thread.join()
+    assert results == [1.0]
+    assert sw.render(fragment=WHITE_FRAG, size=(2, 2))[0, 0, 0] == 1.0  # taken back
+    assert session().owner is not None and session().owner[0] == threading.get_ident()
+
+
+def test_a_dropped_worker_gives_the_context_back(gl) -> None:
+    import gc
+
+    worker = sw.GLWorker()
+    thread = worker.thread
+    del worker  # never closed
+    gc.collect()
+    thread.join(timeout=10)
+    assert not thread.is_alive()
+    assert sw.render(fragment=WHITE_FRAG, size=(2, 2))[0, 0, 0] == 1.0
+
+
+def test_a_second_worker_cannot_take_a_held_context(gl) -> None:
+    with sw.GLWorker() as first:
+        with pytest.raises(GLThreadError):
+            sw.GLWorker()  # from a thread that does not hold the context
+        assert first.call(sw.render, fragment=WHITE_FRAG, size=(2, 2))[0, 0, 0] == 1.0
+
+
+def _crash() -> None:
+    import ctypes
+
+    ctypes.string_at(0)  # a segmentation fault, as a driver crash would be
+
+
+def _sleep(seconds: float) -> float:
+    import time
+
+    time.sleep(seconds)
+    return seconds
+
+
+def test_process_worker_survives_crashes_and_hangs(gl) -> None:
+    with sw.ProcessGLWorker() as worker:
+        image = worker.call(sw.render, fragment=WHITE_FRAG, size=(3, 2))
+        assert image.shape == (2, 3, 4) and image[0, 0, 0] == 1.0
+        with pytest.raises(sw.GLSLError, match="undeclared|nope"):  # errors come back whole
+            worker.call(sw.check, fragment="#version 330 core\nvoid main() { nope; }")
+        first = worker.pid
+        with pytest.raises(GLWorkerError, match="SIGSEGV"):
+            worker.call(_crash)
+        assert worker.call(sw.render, fragment=WHITE_FRAG, size=(2, 2))[0, 0, 0] == 1.0
+        assert worker.pid != first and worker.restarts == 1
+        with pytest.raises(GLWorkerError, match="ran past 0.5 s"):
+            worker.call(_sleep, 30, timeout=0.5)
+        assert worker.call(_sleep, 0.01) == 0.01
+        with pytest.raises(GLWorkerError, match="cannot send"):
+            worker.call(lambda: 1)
+    with pytest.raises(GLWorkerError, match="closed"):
+        worker.call(_sleep, 0)

@@ -25,6 +25,7 @@ __all__ = [
     "load_project",
     "render_project",
     "GLWorker",
+    "ProcessGLWorker",
     "gl_session",
 ]
 
@@ -34,7 +35,7 @@ from shaderworks.errors import GLSLError, ShaderworksError
 if TYPE_CHECKING:
     from shaderworks.api import capture, check, load_mesh, render
     from shaderworks.gl import gl_session
-    from shaderworks.gl.worker import GLWorker
+    from shaderworks.gl.worker import GLWorker, ProcessGLWorker
     from shaderworks.project.runner import load_project, render_project
     from shaderworks.scene.camera import Camera
     from shaderworks.scene.light import Light
@@ -51,6 +52,7 @@ _LAZY = {
     "load_project": "shaderworks.project.runner",
     "render_project": "shaderworks.project.runner",
     "GLWorker": "shaderworks.gl.worker",
+    "ProcessGLWorker": "shaderworks.gl.worker",
     "gl_session": "shaderworks.gl",
 }
 

@@ -80,19 +80,22 @@ class DrawSpec:
         )
 
 
-_CAMERA_CACHE: dict[tuple[int, float], tuple[Mesh, Camera]] = {}
+_CAMERA_CACHE: dict[tuple[int, float], tuple[weakref.ref[Mesh], Camera]] = {}
 
 
 def _default_camera(mesh: Mesh, aspect: float) -> Camera:
-    """Frame the mesh from +z; cached, since a render loop asks for the same one each call."""
+    """Frame the mesh from +z; cached, since a render loop asks for the same one each call.
+
+    The cache holds meshes weakly: it never keeps a mesh (and its GPU copy) alive.
+    """
     key = (id(mesh), aspect)
     hit = _CAMERA_CACHE.get(key)
-    if hit is not None and hit[0] is mesh:
+    if hit is not None and hit[0]() is mesh:
         return hit[1]
     camera = Camera.framing(mesh, aspect=aspect)
     if len(_CAMERA_CACHE) > 64:
         _CAMERA_CACHE.clear()
-    _CAMERA_CACHE[key] = (mesh, camera)
+    _CAMERA_CACHE[key] = (weakref.ref(mesh), camera)
     return camera
 
 

@@ -23,6 +23,20 @@ class ShaderworksError(Exception):
             text += f"\n  hint: {self.hint}"
         return text
 
+    def __reduce__(self) -> tuple[object, ...]:
+        # Subclasses take other constructor arguments: rebuild from the state instead, so an
+        # error crosses a process boundary (a ProcessGLWorker) whole.
+        return (_rebuild_error, (type(self), self.args, self.__dict__.copy()))
+
+
+def _rebuild_error(
+    cls: type[ShaderworksError], args: tuple[object, ...], state: dict[str, object]
+) -> ShaderworksError:
+    error = cls.__new__(cls)
+    Exception.__init__(error, *args)
+    error.__dict__.update(state)
+    return error
+
 
 class InputError(ShaderworksError):
     """A missing or unreadable file, a malformed value, an impossible size."""

@@ -116,15 +116,16 @@ class ProgramRequest:
     need_fragment: bool = True
 
     def key(self) -> tuple[object, ...]:
-        def text(src: ShaderSource | None) -> tuple[str, str] | None:
-            return (src.name, src.text) if src else None
+        def text(src: ShaderSource | None) -> tuple[str, str, str] | None:
+            # the folder quoted includes are looked up from (the working directory for text)
+            return (src.name, src.text, str(src.folder)) if src else None
 
         return (
             text(self.vertex),
             text(self.geometry),
             text(self.fragment),
             self.defines,
-            str(self.project_root),
+            str(self.project_root.resolve()) if self.project_root else None,
             self.varyings,
             self.input_primitive,
             self.output_primitive,
@@ -295,6 +296,7 @@ def prepare_stages(
             if src.path is not None:
                 files.append(str(src.path))
             files.extend(str(path) for path in pre[stage].paths)
+            files.extend(str(path) for path in pre[stage].absent)  # stat: missing
     modern_versions = [
         p.version
         for p in pre.values()

@@ -244,6 +244,8 @@ class GLSession:
             if self._context is None:
                 self._context = self._create()
                 self._owner, self._owner_name = ident, threading.current_thread().name
+                self._egl_handles = _current_egl_handles()
+                _guard_thread(self, ident)
             elif self._owner is None:
                 self._adopt(ident)
             elif self._owner != ident:
@@ -312,7 +314,11 @@ class GLSession:
             self._owner, self._owner_name = None, ""
 
     def _adopt(self, ident: int) -> None:
-        assert self._egl_handles is not None
+        if self._egl_handles is None:
+            raise GLThreadError(
+                "the OpenGL context cannot be moved to this thread (no EGL handles known)",
+                hint="use shaderworks from the thread that first used it",
+            )
         display, context = self._egl_handles
         if not _EGL().make_current(display, None, None, context):
             raise GLThreadError(
@@ -320,6 +326,17 @@ class GLSession:
                 hint="use shaderworks from a single thread with this driver",
             )
         self._owner, self._owner_name = ident, threading.current_thread().name
+        _guard_thread(self, ident)
+
+    def _let_go_at_exit(self, ident: int) -> None:
+        """Run by a thread that ends while holding the context: make it free for others
+        (EGL keeps a context current to a finished thread, and nobody could take it)."""
+        with self._lock:
+            if self._owner != ident or self._egl_handles is None:
+                return
+            egl = _EGL()
+            if egl.make_current(self._egl_handles[0], None, None, None):
+                self._owner, self._owner_name = None, ""
 
     # -- deferred deletion -----------------------------------------------------------------
 
@@ -387,6 +404,42 @@ class GLSession:
 
     def _mesh_evicted(self, key: int, buffers: Any) -> None:
         self.vertex_arrays.discard_where(lambda k: k[1] == key)
+
+
+_THREAD_GUARD = threading.local()
+
+
+def _guard_thread(owner: GLSession, ident: int) -> None:
+    """Make sure this thread lets go of the context when it ends (one guard per thread:
+    replacing it would run the old one's release now)."""
+    if getattr(_THREAD_GUARD, "token", None) is None:
+        _THREAD_GUARD.token = _LetGoOnThreadExit(owner, ident)
+
+
+class _LetGoOnThreadExit:
+    """Kept in the owning thread's locals: when that thread ends, its locals are cleared in
+    the thread itself, and this lets go of the context there."""
+
+    def __init__(self, owner: GLSession, ident: int) -> None:
+        self.owner = owner
+        self.ident = ident
+
+    def __del__(self) -> None:
+        try:
+            if threading.get_ident() == self.ident:
+                self.owner._let_go_at_exit(self.ident)
+        except Exception:  # at interpreter shutdown anything may be gone
+            pass
+
+
+def _current_egl_handles() -> tuple[int, int] | None:
+    """(display, context) current in this thread, for moving the context to another one."""
+    try:
+        egl = _EGL()
+        display, context = egl.get_display(), egl.get_context()
+    except (OSError, AttributeError):
+        return None
+    return (display, context) if display and context else None
 
 
 _SESSION: GLSession | None = None

@@ -166,7 +166,7 @@ def load_source(value: str | os.PathLike[str], *, label: str = "shader") -> Shad
         raise _empty_argument(label)
     if isinstance(value, os.PathLike) or (isinstance(value, str) and looks_like_path(value)):
         path = Path(value)
-        key = os.fspath(path)
+        key = os.path.abspath(path)  # a relative name means another file after a chdir
         hit = None
         try:
             stat = os.stat(key)
@@ -222,6 +222,8 @@ class Preprocessed:
     profile: str | None = None
     files: list[str] = field(default_factory=list)
     paths: list[Path] = field(default_factory=list)  # resolved paths of the included files
+    # places looked in for an include and found empty, before the file that was used
+    absent: list[Path] = field(default_factory=list)
 
     def origin(self, line: int) -> LineOrigin:
         """The (file, line) of 1-based output line ``line``, or None if injected or unknown."""
@@ -307,6 +309,7 @@ class _Expander:
         self.seen: set[Path] = set()
         self.files: list[str] = [main.name]
         self.paths: list[Path] = []
+        self.absent: list[Path] = []
         self.lines: list[str] = []
         self.origins: list[LineOrigin] = []
         self.macros = macros
@@ -331,6 +334,8 @@ class _Expander:
                 )
             if resolved.is_file():
                 return resolved
+            # a file created here later would win: the result depends on its absence too
+            self.absent.append(resolved)
         looked = ", ".join(str(c) for c in candidates)
         raise GLSLError(
             f"cannot find included file {target!r}",
@@ -552,4 +557,5 @@ def preprocess(
         profile=analysis.profile,
         files=expander.files,
         paths=expander.paths,
+        absent=expander.absent,
     )

@@ -46,11 +46,18 @@ _ARRAY_FIELDS = ("positions", "normals", "uvs", "indices", "tangents", "colors")
 
 
 def _frozen_copy(array: np.ndarray) -> np.ndarray:
-    """A read-only array that nobody else can write through (copied unless already so)."""
-    if array.flags.writeable or not array.flags.owndata:
-        array = array.copy()
-    array.flags.writeable = False
-    return array
+    """A read-only array that nobody else can write through (copied unless already so).
+
+    It is a view of a read-only copy, so its own flag cannot be turned back on either.
+    """
+    base = array.base if isinstance(array.base, np.ndarray) else None
+    if base is not None and not base.flags.writeable and not array.flags.writeable:
+        return array  # already one of ours
+    private = array.copy()
+    private.flags.writeable = False
+    view = private.view()
+    view.flags.writeable = False
+    return view
 
 
 # Positions closer than this fraction of the mesh extent count as the same point when welding.
@@ -446,14 +453,15 @@ def compute_tangents(
 _LOADED: OrderedDict[tuple[object, ...], Mesh] = OrderedDict()
 _LOADED_LOCK = threading.Lock()
 _LOADED_MAX = 32
+_LOADED_BYTES = 512 * 1024 * 1024
 
 
-def load_mesh(spec: str | os.PathLike[str] | Mesh, **options: Any) -> Mesh:
+def load_mesh(spec: str | os.PathLike[str] | Mesh, **options: int | float | None) -> Mesh:
     """Load a built-in mesh by name (``"sphere"``, ``segments=16``) or a mesh file.
 
     A :class:`Mesh` is returned as it is. Loaded meshes are immutable and cached (the 32
-    most recently used; files by path, modification time and size), so repeated renders
-    share one object and upload it once, and an edited file is read again.
+    most recently used, up to 512 MB; files by path, modification time and size), so
+    repeated renders share one object and upload it once, and an edited file is read again.
 
     A bare name (a ``str`` from :data:`BUILTIN_MESHES`) wins over a file of the same name
     in the working directory (write ``./sphere`` for the file); a ``Path`` is always a file.
@@ -477,9 +485,16 @@ def load_mesh(spec: str | os.PathLike[str] | Mesh, **options: Any) -> Mesh:
     mesh = _load_uncached(spec, **options)
     with _LOADED_LOCK:
         _LOADED[key] = mesh
-        while len(_LOADED) > _LOADED_MAX:
+        while len(_LOADED) > 1 and (
+            len(_LOADED) > _LOADED_MAX or sum(_nbytes(m) for m in _LOADED.values()) > _LOADED_BYTES
+        ):
             _LOADED.popitem(last=False)
     return mesh
+
+
+def _nbytes(mesh: Mesh) -> int:
+    arrays = (mesh.positions, mesh.normals, mesh.uvs, mesh.indices, mesh.tangents, mesh.colors)
+    return sum(a.nbytes for a in arrays if a is not None)
 
 
 def _load_key(spec: str | os.PathLike[str], options: dict[str, Any]) -> tuple[object, ...]:
