@@ -284,7 +284,7 @@ def _cached_file_texture(
     cache = session().textures
     hit = cache.get(key)
     if hit is not None and hit[0] == (info.st_mtime_ns, info.st_size):
-        return hit[1]  # type: ignore[no-any-return]
+        return hit[1]
     texture = build()
     texels = 6 * texture.size[0] * texture.size[1]
     if isinstance(texture, moderngl.Texture3D):

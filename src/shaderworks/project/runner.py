@@ -28,6 +28,7 @@ import os
 from collections.abc import Mapping
 from dataclasses import replace
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 
@@ -267,6 +268,10 @@ class ProjectRunner:
         faces = [load_texture_image(face) for face in spec.faces]
         return texture_cube(faces, filter=spec.filter, place=place)
 
+    def _bound(self, render_pass: Pass, file_textures: Mapping[str, object]) -> dict[str, Any]:
+        """Every texture a pass samples: its ``inputs``, then sampler uniforms given files."""
+        return {**self._inputs(render_pass), **file_textures}
+
     def _file_samplers(
         self,
         render_pass: Pass,
@@ -470,7 +475,7 @@ class ProjectRunner:
                     render_pass.primitive,
                     matrices=matrices,
                     uniforms=uniforms,
-                    textures={**self._inputs(render_pass), **file_textures},  # type: ignore[arg-type]
+                    textures=self._bound(render_pass, file_textures),
                     place=place,
                     places=places,
                     instances=render_pass.instances,
@@ -492,7 +497,7 @@ class ProjectRunner:
                 ),
                 matrices=matrices,
                 uniforms=uniforms,
-                textures={**self._inputs(render_pass), **file_textures},  # type: ignore[arg-type]
+                textures=self._bound(render_pass, file_textures),
                 place=place,
                 places=places,
                 instances=render_pass.instances,
