@@ -127,6 +127,8 @@ def output_error(path: str | Path, exc: BaseException) -> OutputError:
     code = exc.errno if isinstance(exc, OSError) else None
     if code is None:
         code = _errno_in_text(str(exc))
+    if code is None:  # e.g. NumPy's "65536 requested and 15328 written": ask the disk
+        code = _disk_trouble(Path(path).parent)
     if code is not None and code in errno.errorcode:
         cause = os.strerror(code)
     else:
@@ -203,7 +205,7 @@ def write_image(path: str | Path, rgba: np.ndarray) -> Path:
 
     Returns the path written.
     """
-    path = Path(path)
+    path = check_output_path(path, flag="output")
     if output_kind(path) != "image":
         raise InputError(
             "is not a single-image path",
@@ -252,10 +254,12 @@ def atomic_path(path: str | Path) -> Iterator[Path]:
         yield tmp
         os.replace(tmp, path)
     except BaseException as exc:
+        # Tell the cause before the temp goes: a full disk is no longer full after that.
+        error = output_error(path, exc) if isinstance(exc, OSError) else None
         with contextlib.suppress(OSError):  # a read-only disk may refuse even this
             tmp.unlink(missing_ok=True)
-        if isinstance(exc, OSError) and not isinstance(exc, OutputError):
-            raise output_error(path, exc) from exc
+        if error is not None and error is not exc:
+            raise error from exc
         raise
 
 
@@ -282,7 +286,7 @@ class FrameWriter:
     """
 
     def __init__(self, path: str | Path, *, fps: float = 30, count: int | None = None) -> None:
-        self.path = Path(path)
+        self.path = check_output_path(path, flag="output")
         self.kind: OutputKind = output_kind(self.path)
         if not (isinstance(fps, (int, float)) and not isinstance(fps, bool) and fps > 0):
             raise InputError(
@@ -546,6 +550,10 @@ class FrameWriter:
                     video.close()
                 except (OSError, RuntimeError, ValueError) as exc:
                     raise self._ffmpeg_error(exc) from exc
+                # imageio does not look at ffmpeg's exit status: a full disk at the end
+                # (the trailer) would pass unseen, so check that the file is whole.
+                if not _mp4_complete(self._tmp):
+                    raise self._ffmpeg_error(RuntimeError("the file it wrote is incomplete"))
             os.replace(self._tmp, self.path)
         self._tmp = None
         return self.path
@@ -570,12 +578,17 @@ class FrameWriter:
 
     def _make_stage(self) -> Path:
         folder = self._folder
-        if not folder.exists():
-            _make_parent(folder / "frame")
-            self._made_folder = folder  # removed again (if empty) when the render fails
-        clean_stale_temps(folder)  # stages of renders killed outright
-        stage = folder / _temp_name()
-        stage.mkdir()
+        try:
+            if not folder.is_dir():
+                existed = folder.exists()
+                make_folder(folder)  # says which part of the path is a file
+                if not existed:
+                    self._made_folder = folder  # removed again (if empty) if the render fails
+            clean_stale_temps(folder)  # stages of renders killed outright
+            stage = folder / _temp_name()
+            stage.mkdir()
+        except OutputError as exc:
+            raise exc.at(self.path) from exc
         return stage
 
     def _finish_sequence(self) -> Path:
@@ -637,6 +650,33 @@ def _write_manifest(folder: Path, sequences: dict[str, dict[str, int]]) -> None:
     )
     with atomic_path(folder / MANIFEST_NAME) as tmp:
         tmp.write_text(text + "\n", encoding="utf-8")
+
+
+def _mp4_complete(path: Path) -> bool:
+    """Whether an MP4's top-level boxes tile the file and include ``ftyp`` and ``moov``
+    (ffmpeg writes ``moov``, the index, last: a file cut short has none)."""
+    seen: set[bytes] = set()
+    try:
+        size = path.stat().st_size
+        with open(path, "rb") as handle:
+            offset = 0
+            while offset < size:
+                handle.seek(offset)
+                header = handle.read(16)
+                if len(header) < 8:
+                    return False
+                length, kind = int.from_bytes(header[:4], "big"), header[4:8]
+                if length == 1 and len(header) == 16:  # a 64-bit size follows
+                    length = int.from_bytes(header[8:16], "big")
+                elif length == 0:  # the box runs to the end of the file
+                    length = size - offset
+                if length < 8:
+                    return False
+                seen.add(kind)
+                offset += length
+    except OSError:
+        return False
+    return offset == size and {b"ftyp", b"moov"} <= seen
 
 
 def _disk_trouble(folder: Path) -> int | None:
@@ -748,20 +788,21 @@ def _suffix_of(tail: str) -> str:
     return Path("x" + tail).suffix.lower()
 
 
-def _make_parent(path: Path) -> None:
-    """Create the output's folder, or say clearly why it cannot be made."""
+def _make_parent(path: Path, *, report: Path | None = None) -> None:
+    """Create the output's folder, or say clearly why it cannot be made (about ``report``,
+    by default ``path``)."""
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
     except (FileExistsError, NotADirectoryError):
         blocker = next((p for p in [path.parent, *path.parent.parents] if p.is_file()), path.parent)
         raise OutputError(
-            path,
+            report or path,
             f"{blocker} is a file, not a folder",
             hint="choose an output path whose folders are folders",
             errno_=errno.ENOTDIR,
         ) from None
     except OSError as exc:
-        raise output_error(path, exc) from exc
+        raise output_error(report or path, exc) from exc
 
 
 def _temp_name(stem: str = "") -> str:
@@ -861,11 +902,11 @@ def make_folder(folder: str | Path) -> Path:
     if folder.exists() and not folder.is_dir():
         raise OutputError(
             folder,
-            "it exists and is a file, not a folder",
+            f"{folder} is a file, not a folder",
             hint="name a new folder, or remove that file",
             errno_=errno.ENOTDIR,
         )
-    _make_parent(folder / "x")
+    _make_parent(folder / "x", report=folder)
     return folder
 
 
