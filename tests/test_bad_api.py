@@ -263,3 +263,65 @@ def test_driver_allocation_failure_leaves_the_context_usable(gl) -> None:
 def test_unknown_options_are_also_type_errors() -> None:
     with pytest.raises(TypeError):
         sw.render(fragment=WHITE, sizes=(4, 4))  # type: ignore[call-arg]
+
+
+def _big_include(folder: Path) -> None:
+    (folder / "main.frag").write_text(
+        '#version 330 core\n#include "big.glsl"\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n'
+    )
+    (folder / "big.glsl").write_text("// a large include\n" * 200)
+
+
+def _fifo_texture(folder: Path) -> None:
+    (folder / "t.frag").write_text(
+        "#version 330 core\nuniform sampler2D tex;\nout vec4 c;\n"
+        "void main() { c = texture(tex, vec2(0.5)); }\n"
+    )
+    os.mkfifo(folder / "pipe.png")
+
+
+FILES = [
+    Case(
+        "include-too-large",
+        "glsl",
+        lambda folder: sw.check(fragment=folder / "main.frag"),
+        r"main\.frag:2: included file .*big\.glsl is 3,800 bytes, more than the 1,000",
+        setup=_big_include,
+        error=GLSLError,
+    ),
+    Case(
+        "texture-fifo-api",
+        "api",
+        lambda folder: sw.render(
+            fragment=folder / "t.frag", uniforms={"tex": str(folder / "pipe.png")}, size=(2, 2)
+        ),
+        r"pipe\.png.*(FIFO|not a regular file)",
+        setup=_fifo_texture,
+    ),
+]
+
+
+@parametrize(FILES)
+def test_bad_files(
+    case: Case,
+    tmp_path: Path,
+    capsys: pytest.CaptureFixture[str],
+    monkeypatch: pytest.MonkeyPatch,
+    gl,
+) -> None:
+    monkeypatch.setenv("SHADERWORKS_MAX_SHADER_FILE_BYTES", "1000")
+    check_case(case, tmp_path, capsys)
+
+
+def test_a_panorama_file_feeds_a_cube_sampler_from_the_api(tmp_path: Path, gl) -> None:
+    from PIL import Image
+
+    panorama = np.zeros((8, 16, 3), np.uint8)
+    panorama[:, :, 1] = 255  # green everywhere
+    Image.fromarray(panorama).save(tmp_path / "sky.png")
+    fragment = (
+        "#version 330 core\nuniform samplerCube sky;\nout vec4 c;\n"
+        "void main() { c = texture(sky, vec3(0.3, 0.5, -1.0)); }\n"
+    )
+    image = sw.render(fragment=fragment, uniforms={"sky": str(tmp_path / "sky.png")}, size=(2, 2))
+    assert image[0, 0, :3] == pytest.approx((0, 1, 0), abs=1e-2)

@@ -22,7 +22,7 @@ from shaderworks.gl.feedback import Capture, run_capture
 from shaderworks.gl.gltypes import is_sampler
 from shaderworks.gl.program import CompiledProgram, ProgramRequest, build_program, request_from
 from shaderworks.gl.targets import check_size, lease_target, return_target
-from shaderworks.gl.textures import texture_from_file
+from shaderworks.gl.textures import texture_for_sampler
 from shaderworks.glsl.source import ShaderSource
 from shaderworks.image import Image, as_image
 from shaderworks.scene.camera import Camera, parse_camera
@@ -345,7 +345,8 @@ def _sampler_textures(compiled: CompiledProgram, uniforms: Mapping[str, object])
                 textures[name] = value  # an already-made texture (Python API)
                 continue
             path = coerce_uniform(name, value, info.glsl_type, info.array_length)
-            textures[name] = texture_from_file(str(path))
+            # a samplerCube gets a cube map, a sampler3D a volume, from the same file path
+            textures[name] = texture_for_sampler(str(path), info.glsl_type, place=name)
     return textures
 
 

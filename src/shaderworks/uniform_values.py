@@ -531,6 +531,13 @@ def _sampler_path(
     path = Path(str(value).strip())
     if base_dir is not None and not path.is_absolute():
         path = Path(base_dir) / path
+    if path.exists() and not path.is_file():
+        what_it_is = "it is a folder" if path.is_dir() else "not a regular file (a FIFO or device)"
+        raise InputError(
+            f"{what}: {path} is no image file: {what_it_is}",
+            place=place,
+            hint="give an image file (PNG, JPEG, EXR...) or a .npy array",
+        )
     if not path.is_file():
         raise InputError(
             f"image file for {name} not found: {str(path)!r}"

@@ -9,6 +9,7 @@ file given to a sampler uniform into the texture its GLSL type samples.
 from __future__ import annotations
 
 import os
+import stat
 import warnings
 from collections.abc import Callable, Sequence
 from pathlib import Path
@@ -303,9 +304,13 @@ def texture_from_file(
     changed modification time or size loads the file again and replaces the old version.
     """
     file = Path(path)
-    if not file.is_file():
-        raise InputError(f"texture file not found: {file}")
-    info = file.stat()
+    try:
+        info = file.stat()
+    except OSError:
+        raise InputError(f"texture file not found: {file}") from None
+    if not stat.S_ISREG(info.st_mode):
+        what = "a folder" if stat.S_ISDIR(info.st_mode) else "not a regular file (a FIFO or device)"
+        raise InputError(f"texture file {file} is {what}", hint="give an image or .npy file")
     key = ("file", str(file.resolve()), filter, wrap)
     cache = session().textures
     hit = cache.get(key)

@@ -470,6 +470,14 @@ class _Expander:
         self.seen.add(resolved)
         self.files.append(display)
         self.paths.append(resolved)
+        size = resolved.stat().st_size
+        if size > _max_file_bytes():
+            raise GLSLError(
+                f"included file {display} is {size:,} bytes, more than the "
+                f"{_max_file_bytes():,} a shader file may have",
+                place=place,
+                hint=f"raise the limit with {MAX_SHADER_FILE_ENV}",
+            )
         try:
             included = resolved.read_text(encoding="utf-8")
         except UnicodeDecodeError as exc:
