@@ -198,6 +198,9 @@ def cmd_check(args: argparse.Namespace) -> int:
         output_primitive=args.output_primitive,
         max_vertices=args.max_vertices,
     )
+    from shaderworks.gl.draw import check_geometry_input
+
+    check_geometry_input(compiled, args.primitive)  # render would draw nothing: say so now
     stages = ", ".join(compiled.stages)
     uniforms = ", ".join(f"{u.glsl_type} {n}" for n, u in sorted(compiled.uniforms.items()))
     print(f"ok: {stages} compiled and linked")

@@ -13,14 +13,25 @@ import numpy as np
 from shaderworks.errors import InputError, MeshError, UniformError, did_you_mean
 from shaderworks.gl.context import get_context
 from shaderworks.gl.gltypes import is_sampler
-from shaderworks.gl.program import CompiledProgram
+from shaderworks.gl.program import CompiledProgram, UniformInfo
 from shaderworks.gl.session import session
 from shaderworks.gl.targets import RenderTarget
-from shaderworks.scene.frame import BUILTIN_UNIFORMS, FrameMatrices, builtin_value
+from shaderworks.scene.frame import (
+    BUILTIN_UNIFORMS,
+    FrameMatrices,
+    builtin_fill,
+    builtin_value,
+)
 from shaderworks.scene.mesh import Mesh
 from shaderworks.scene.primitives import index_buffer
-from shaderworks.uniform_values import coerce_uniform
-from shaderworks.vocabulary import GL_MODES, BlendMode, CullMode
+from shaderworks.uniform_values import GLSL_TYPES, MATRIX_SHAPES, coerce_uniform
+from shaderworks.vocabulary import (
+    GL_MODES,
+    PRIMITIVE_BY_GL_MODE,
+    PRIMITIVE_CLASS,
+    BlendMode,
+    CullMode,
+)
 
 MODES: Mapping[str, int] = GL_MODES  # primitive name -> GL mode, from the one vocabulary
 
@@ -182,6 +193,31 @@ def _attribute_source(name: str, attribute: moderngl.Attribute) -> str:
     )
 
 
+def check_geometry_input(compiled: CompiledProgram, primitive: str) -> None:
+    """Refuse a draw whose primitive is not what the geometry shader takes as input.
+
+    OpenGL answers ``layout(triangles) in;`` drawn as points with GL_INVALID_OPERATION and
+    draws nothing; read the linked program's input layout and say so before the draw.
+    """
+    gs_input = compiled.program.geometry_input if "geometry" in compiled.stages else None
+    if gs_input is None or primitive not in PRIMITIVE_CLASS:
+        return
+    takes = PRIMITIVE_BY_GL_MODE.get(gs_input)
+    gives = PRIMITIVE_CLASS[primitive]
+    if takes is None or takes == gives:
+        return
+    fitting = [name for name, kind in PRIMITIVE_CLASS.items() if kind == takes]
+    stage = compiled.stages.get("geometry")  # type: ignore[call-overload]
+    shader = f"the geometry shader {stage.name}" if stage is not None else "the geometry shader"
+    raise InputError(
+        f"{shader} takes {takes} (layout({takes}) in;) but the draw sends it {gives} "
+        f"(primitive {primitive}): OpenGL would draw nothing",
+        place="primitive",
+        hint=f"draw with primitive {' or '.join(fitting)} (--primitive on the command line), "
+        f"or declare layout({gives}) in; in the geometry shader",
+    )
+
+
 def vertex_array(
     compiled: CompiledProgram, mesh: Mesh, primitive: str
 ) -> tuple[moderngl.VertexArray, int]:
@@ -197,6 +233,7 @@ def vertex_array(
     # the entry holds the program (so its id is not reused) and the mesh weakly
     if cached is not None and cached[2]() is mesh and cached[0].program is compiled.program:
         return cached[0], cached[1]
+    check_geometry_input(compiled, primitive)
     if mesh.vertex_count == 0:
         raise MeshError(
             "the mesh has no vertices", place=f"mesh {mesh.name!r}", hint="give it positions"
@@ -248,6 +285,86 @@ def _coerced(name: str, raw: object, glsl_type: str, length: int, place: str) ->
     return hit
 
 
+_Plan = list[tuple[str, UniformInfo, str]]
+# id(compiled) -> (the program, weakly, so a reused id is noticed; its plan)
+_PLANS: dict[int, tuple[weakref.ref[CompiledProgram], _Plan]] = {}
+
+
+def _builtin_plan(compiled: CompiledProgram) -> list[tuple[str, UniformInfo, str]]:
+    """The built-in uniforms this program uses: (name, its uniform, the type we compute).
+
+    Worked out once per program. A built-in declared with a type that no value of ours fits
+    (``uniform bool Time``, ``uniform mat4 Mouse``, an array) is left out with a warning that
+    names it, instead of silently staying 0.
+    """
+    entry = _PLANS.get(id(compiled))
+    if entry is not None and entry[0]() is compiled:
+        return entry[1]
+    plan: _Plan = []
+    for name, info in compiled.uniforms.items():
+        if name not in BUILTIN_UNIFORMS:
+            continue
+        fed_type = BUILTIN_UNIFORMS[name][0]
+        if fed_type != info.glsl_type and not builtin_fits(
+            fed_type, info.glsl_type, info.array_length
+        ):
+            warnings.warn(
+                f"built-in uniform {name!r} is declared {_declared(info)} but shaderworks "
+                f"feeds it as {fed_type}, which does not fit: it is left at 0 (declare it "
+                f"{fed_type}, or give it a value with --set / uniforms)",
+                stacklevel=4,
+            )
+            continue
+        plan.append((name, info, fed_type))
+    if len(_PLANS) > 1024:
+        _PLANS.clear()
+    _PLANS[id(compiled)] = (weakref.ref(compiled), plan)
+    return plan
+
+
+def _declared(info: UniformInfo) -> str:
+    return f"{info.glsl_type}[{info.array_length}]" if info.array_length > 1 else info.glsl_type
+
+
+def builtin_fits(fed_type: str, declared_type: str, array_length: int = 1) -> bool:
+    """Whether :func:`fit_builtin` can turn a ``fed_type`` value into ``declared_type``."""
+    if array_length > 1:
+        return False
+    if fed_type in MATRIX_SHAPES or declared_type in MATRIX_SHAPES:
+        return declared_type in _SQUARE and fed_type in _SQUARE
+    fed = GLSL_TYPES.get(fed_type)
+    declared = GLSL_TYPES.get(declared_type)
+    return bool(fed and declared and declared[0] in _NUMBER_CASTS and fed[0] in "fi")
+
+
+_SQUARE = {"mat2": 2, "mat3": 3, "mat4": 4}
+_NUMBER_CASTS = {"f": float, "d": float, "i": int, "u": lambda v: max(0, int(v))}
+
+
+def fit_builtin(name: str, value: object, fed_type: str, declared_type: str) -> object:
+    """A built-in's value in the type the shader declared (see :func:`builtin_fits`).
+
+    Vectors are truncated (``vec2 iResolution`` gets width and height) or extended with
+    :func:`~shaderworks.scene.frame.builtin_fill` (``vec4 LightPos`` gets w = 1); numbers
+    are converted (``int Time`` gets whole seconds); a mat4 declared mat3 gets its upper-left
+    block, a mat3 declared mat4 sits in the identity.
+    """
+    if declared_type in _SQUARE:
+        matrix = np.asarray(value, dtype=np.float64)
+        n = _SQUARE[declared_type]
+        if n <= matrix.shape[0]:
+            return matrix[:n, :n]
+        grown = np.eye(n)
+        grown[: matrix.shape[0], : matrix.shape[1]] = matrix
+        return grown
+    kind, count = GLSL_TYPES[declared_type]
+    cast = _NUMBER_CASTS[kind]
+    numbers = [value] if GLSL_TYPES[fed_type][1] == 1 else list(value)  # type: ignore[call-overload]
+    numbers = (numbers + [builtin_fill(name)] * count)[:count]
+    converted = [cast(v) for v in numbers]
+    return converted[0] if count == 1 else tuple(converted)
+
+
 def apply_uniforms(
     compiled: CompiledProgram,
     matrices: FrameMatrices | None,
@@ -296,14 +413,13 @@ def apply_uniforms(
         )
     if matrices is not None:
         camera_active = "CameraMatrix" in active
-        for name, info in active.items():
-            if name in values or name not in BUILTIN_UNIFORMS:
+        for name, info, fed_type in _builtin_plan(compiled):
+            if name in values:
                 continue
-            glsl_type, _ = BUILTIN_UNIFORMS[name]
-            if glsl_type != info.glsl_type:
-                continue  # the user's own uniform of that name, with another meaning
             value = builtin_value(name, matrices, camera_active=camera_active)
-            _upload(info.member, glsl_type, value)
+            if fed_type != info.glsl_type:
+                value = fit_builtin(name, value, fed_type, info.glsl_type)
+            _upload(info.member, info.glsl_type, value)
     unit = 0
     for name in sorted(active):
         info = active[name]

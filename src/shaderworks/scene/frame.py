@@ -225,3 +225,18 @@ def builtin_value(name: str, matrices: FrameMatrices, *, camera_active: bool = T
     if name == "ProjectionMatrix" and not camera_active:
         return matrices.view_projection
     return BUILTIN_UNIFORMS[name][1](matrices)
+
+
+# Built-ins whose missing components are 1 when a shader declares them wider: a resolution's
+# third component is Shadertoy's pixel aspect ratio (1), a position's w is 1 (a point), a
+# colour's alpha is 1. Every other built-in is extended with 0 (iMouse's click position).
+_FILL_ONE = frozenset(
+    name
+    for name, (glsl_type, _) in BUILTIN_UNIFORMS.items()
+    if glsl_type == "vec3" or name in ("Resolution", "ViewportSize", "u_resolution")
+)
+
+
+def builtin_fill(name: str) -> float:
+    """The value of the components a built-in lacks when it is declared with more of them."""
+    return 1.0 if name in _FILL_ONE else 0.0
