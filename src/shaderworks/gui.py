@@ -13,14 +13,15 @@ from __future__ import annotations
 
 import html
 import json
+from collections.abc import Mapping
 from http.server import BaseHTTPRequestHandler, HTTPServer
 from pathlib import Path
 from typing import Any
 from urllib.parse import parse_qs, urlparse
 
-from shaderworks.errors import ShaderworksError
+from shaderworks.errors import InputError, ShaderworksError, UniformError, did_you_mean
 from shaderworks.image import png_bytes
-from shaderworks.project.runner import ProjectRunner
+from shaderworks.project.runner import CUBE_SETTINGS, ProjectRunner
 
 
 def controls(runner: ProjectRunner) -> list[dict[str, Any]]:
@@ -185,6 +186,7 @@ class _Handler(BaseHTTPRequestHandler):
             query = parse_qs(url.query, keep_blank_values=False)
             values: dict[str, object] = {k: v[-1] for k, v in query.items()}
             try:
+                check_uniform_names(self.runner, values)
                 self.runner.extra_uniforms = values
                 image = self.runner.render_frame(0)
             except ShaderworksError as exc:  # a bad value: show it, keep serving
@@ -195,8 +197,44 @@ class _Handler(BaseHTTPRequestHandler):
             self._send(404, "text/plain", b"not found")
 
 
+def check_uniform_names(runner: ProjectRunner, values: Mapping[str, object]) -> None:
+    """Refuse a value for a uniform no pass declares, as ``render --set`` does."""
+    declared: set[str] = set()
+    for render_pass in runner.project.passes:
+        declared |= set(runner.program(render_pass).declared)
+    cube_project = any(t.cube for t in runner.project.targets.values())
+    for name in values:
+        if cube_project and name in CUBE_SETTINGS:
+            continue  # the runner itself reads them
+        if name.split("[")[0].split(".")[0] not in declared:
+            hint = did_you_mean(name, declared) or (
+                "declared uniforms: " + (", ".join(sorted(declared)) or "none")
+            )
+            raise UniformError(
+                f"no pass declares a uniform named {name!r}", place="render.png query", hint=hint
+            )
+
+
+def check_port(port: object, place: str = "port") -> int:
+    """A TCP port for 127.0.0.1: a whole number 0..65535 (0: any free port)."""
+    if isinstance(port, bool) or not isinstance(port, int):
+        raise InputError(f"the port must be a whole number, got {port!r}", place=place)
+    if not 0 <= port <= 65535:
+        raise InputError(
+            f"port {port} does not exist",
+            place=place,
+            hint="TCP ports are 0..65535 (0 picks any free one; below 1024 needs root)",
+        )
+    return port
+
+
 def make_server(project: str | Path, *, port: int = 8765) -> HTTPServer:
-    """An HTTP server on 127.0.0.1 for ``project`` (port 0 picks a free one)."""
+    """An HTTP server on 127.0.0.1 for ``project`` (port 0 picks a free one).
+
+    Raises :class:`InputError` for a port outside 0..65535 and ``OSError`` when the port
+    cannot be listened on (in use, or privileged).
+    """
+    check_port(port)
     runner = ProjectRunner.open(project)
     runner.compile_all()  # report shader errors before serving
     handler = type("ProjectHandler", (_Handler,), {"runner": runner})

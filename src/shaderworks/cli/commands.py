@@ -283,6 +283,7 @@ def cmd_noise(args: argparse.Namespace) -> int:
     if suffix not in (".png", ".exr", ".npy"):
         raise InputError(f"-o {output}: noise is written as .png, .exr or .npy")
     kind = args.kind
+    _refuse_foreign_noise_options(args)
     options: dict[str, object] = {"seed": args.seed}
     if kind in ("value", "perlin", "simplex") and (args.octaves or 1) > 1:
         options["kind"] = kind
@@ -292,14 +293,14 @@ def cmd_noise(args: argparse.Namespace) -> int:
             octaves=args.octaves or 5, lacunarity=args.lacunarity, persistence=args.persistence
         )
     if kind == "worley":
-        k = args.k if args.k == "all" else _int_option("--k", args.k)
-        options.update(k=k, metric=args.metric, jitter=args.jitter)
+        options.update(k=args.k, metric=args.metric, jitter=args.jitter)
     width, height = args.size
     shape = (args.depth, height, width) if args.depth else (height, width)
     # --scale counts lattice cells across the width; the other axes keep the cells square
     scale = [args.scale, args.scale * height / width]
     if args.depth:
         scale.append(args.scale * args.depth / width)
+    _check_noise_grid(args, kind, scale)
     values = noise.grid(
         kind,
         shape,
@@ -325,11 +326,72 @@ def cmd_noise(args: argparse.Namespace) -> int:
     return 0
 
 
-def _int_option(flag: str, text: str) -> int:
-    try:
-        return int(text)
-    except ValueError:
-        raise InputError(f"{flag}: {text!r} is not a whole number") from None
+_TILEABLE_KINDS = ("perlin", "simplex", "fbm", "turbulence", "ridged")
+
+
+def _check_noise_grid(args: argparse.Namespace, kind: str, scale: list[float]) -> None:
+    """What the grid options mean together, checked with the flags' names."""
+    from shaderworks.vocabulary import MAX_SIZE
+
+    width, height = args.size
+    if args.depth and args.kind == "spot":
+        raise InputError("--depth: spot noise is 2D only", hint="drop --depth, or use worley")
+    if args.depth and args.depth * height > MAX_SIZE:
+        raise InputError(
+            f"--depth {args.depth} with --size {width}x{height}: {args.depth} slices of "
+            f"{height} rows are more than the {MAX_SIZE} rows one evaluation holds",
+            hint=f"keep depth x height <= {MAX_SIZE}",
+        )
+    if not args.tile:
+        return
+    if kind not in _TILEABLE_KINDS:
+        raise InputError(
+            f"--tile: {args.kind} noise cannot tile", hint="tile " + ", ".join(_TILEABLE_KINDS)
+        )
+    axes = ("width", "height", "depth")
+    for axis, cells in zip(axes, scale, strict=False):
+        if abs(cells - round(cells)) > 1e-9:
+            raise InputError(
+                f"--tile needs whole lattice cells on every axis: --scale {args.scale:g} over "
+                f"--size {width}x{height} gives {cells:g} cells across the {axis}",
+                hint="choose --scale and --size so that scale x height / width (and depth) "
+                "are whole numbers",
+            )
+
+
+_FRACTAL_KINDS = ("fbm", "turbulence", "ridged")
+# option -> (its default, the kinds it applies to); value, perlin and simplex take the
+# fractal options too (with --octaves above 1 they become their fBm)
+_NOISE_OPTIONS: dict[str, tuple[object, tuple[str, ...]]] = {
+    "octaves": (None, ("value", "perlin", "simplex", *_FRACTAL_KINDS)),
+    "lacunarity": (2.0, ("value", "perlin", "simplex", *_FRACTAL_KINDS)),
+    "persistence": (0.5, ("value", "perlin", "simplex", *_FRACTAL_KINDS)),
+    "k": (1, ("worley",)),
+    "metric": ("euclidean", ("worley",)),
+    "jitter": (1.0, ("worley",)),
+}
+
+
+def _refuse_foreign_noise_options(args: argparse.Namespace) -> None:
+    """An option the chosen kind ignores would be silently dropped: refuse it instead."""
+    from shaderworks.noise import KINDS
+
+    if args.kind not in KINDS:
+        return  # the noise API names the unknown kind
+    for name, (default, kinds) in _NOISE_OPTIONS.items():
+        if getattr(args, name) == default:
+            continue
+        if args.kind not in kinds:
+            raise InputError(
+                f"--{name} does not apply to {args.kind} noise",
+                hint=f"--{name} shapes {', '.join(kinds)} noise",
+            )
+        fractal_option = name in ("lacunarity", "persistence")
+        if fractal_option and args.kind not in _FRACTAL_KINDS and (args.octaves or 1) == 1:
+            raise InputError(
+                f"--{name} shapes a fractal sum: {args.kind} noise of one octave ignores it",
+                hint=f"add --octaves N (N > 1) for the fBm of {args.kind} noise",
+            )
 
 
 def cmd_noise_report(args: argparse.Namespace) -> int:

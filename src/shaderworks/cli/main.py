@@ -7,15 +7,22 @@ from __future__ import annotations
 
 import argparse
 import faulthandler
+import math
+import re
 import sys
 import warnings
 from collections.abc import Sequence
 from typing import Any, NoReturn
 
 from shaderworks import vocabulary
-from shaderworks.errors import InputError, ShaderworksError
+from shaderworks.errors import InputError, ShaderworksError, did_you_mean
 
 EXIT_USER_ERROR = 2
+# limits the options are checked against (literals here: building the parser stays cheap)
+MAX_OCTAVES = 16  # shaderworks.noise.fractal.MAX_OCTAVES
+WORLEY_METRICS = ("euclidean", "manhattan", "chebyshev")  # noise.worley_noise.METRICS
+REPORT_MIN_SIZE, REPORT_MAX_SIZE = 32, 4096  # noise.report.MIN_SIZE; memory above
+SPECTRAL_MAX_T = 12  # shaderworks.rng.spectral.MAX_T (measured: see there)
 
 
 class _HelpFormatter(argparse.ArgumentDefaultsHelpFormatter):
@@ -44,17 +51,19 @@ def parse_size(text: str) -> tuple[int, int]:
     """``800x600`` (or a single number for a square), each side 1..MAX_SIZE (16384)."""
     from shaderworks.vocabulary import MAX_SIZE
 
-    parts = text.lower().replace("×", "x").split("x")
-    size: tuple[int, int] | None = None
-    try:
-        if len(parts) == 1:
-            size = (int(parts[0]), int(parts[0]))
-        elif len(parts) == 2:
-            size = (int(parts[0]), int(parts[1]))
-    except ValueError:
-        pass
-    if size is None:
-        raise InputError(f"--size: cannot read {text!r}", hint="write WIDTHxHEIGHT, e.g. 800x600")
+    parts = text.strip().lower().replace("×", "x").split("x")
+    accepted = f"write WIDTHxHEIGHT in whole pixels, e.g. 800x600 (each 1..{MAX_SIZE})"
+    if len(parts) not in (1, 2) or not all(p.strip() for p in parts):
+        raise InputError(f"--size: cannot read {text!r}", hint=accepted)
+    sides: list[int] = []
+    for part in parts:
+        try:
+            sides.append(int(part))
+        except ValueError:
+            raise InputError(
+                f"--size: {part.strip()!r} in {text!r} is not a whole number", hint=accepted
+            ) from None
+    size = (sides[0], sides[-1])
     if not all(1 <= side <= MAX_SIZE for side in size):
         raise InputError(
             f"--size: {size[0]}x{size[1]} is not a renderable size",
@@ -63,27 +72,49 @@ def parse_size(text: str) -> tuple[int, int]:
     return size
 
 
-def positive_int(flag: str):  # noqa: ANN201
-    """An argparse type: an integer of at least 1, named after its flag in errors."""
+def positive_int(flag: str, maximum: int | None = None, why: str = ""):  # noqa: ANN201
+    """An argparse type: a whole number of at least 1 (and at most ``maximum``), named after
+    its flag in errors; ``why`` says where the maximum comes from."""
+    return bounded_int(flag, 1, maximum, why)
+
+
+def bounded_int(flag: str, minimum: int, maximum: int | None = None, why: str = ""):  # noqa: ANN201
+    """An argparse type: a whole number in ``minimum..maximum``, named after its flag."""
+    accepted = f"{minimum}..{maximum}" if maximum is not None else f"at least {minimum}"
 
     def parse(text: str) -> int:
-        try:
-            value = int(text)
-        except ValueError:
-            raise InputError(f"{flag}: {text!r} is not a whole number") from None
-        if value < 1:
-            raise InputError(f"{flag} must be at least 1, got {value}")
+        value = _integer(flag, text, accepted)
+        if value < minimum or (maximum is not None and value > maximum):
+            if maximum is None:
+                raise InputError(f"{flag} must be at least {minimum}, got {value}")
+            raise InputError(
+                f"{flag} must be between {minimum} and {maximum}, got {value}",
+                hint=why or None,
+            )
         return value
 
     return parse
 
 
+def _integer(flag: str, text: str, accepted: str) -> int:
+    """A whole number: decimal, or 0x.. / 0o.. / 0b.. (multipliers are often written in hex)."""
+    try:
+        return int(text)
+    except ValueError:
+        pass
+    try:
+        return int(text.strip(), 0)
+    except ValueError:
+        raise InputError(
+            f"{flag}: {text!r} is not a whole number", hint=f"accepted: {accepted}"
+        ) from None
+
+
 def positive_float(flag: str):  # noqa: ANN201
+    """An argparse type: a finite number above 0, named after its flag in errors."""
+
     def parse(text: str) -> float:
-        try:
-            value = float(text)
-        except ValueError:
-            raise InputError(f"{flag}: {text!r} is not a number") from None
+        value = finite_float(flag)(text)
         if not value > 0:
             raise InputError(f"{flag} must be above 0, got {text}")
         return value
@@ -91,12 +122,136 @@ def positive_float(flag: str):  # noqa: ANN201
     return parse
 
 
+def finite_float(flag: str):  # noqa: ANN201
+    """An argparse type: a finite number (nan and inf refused), named after its flag."""
+
+    def parse(text: str) -> float:
+        try:
+            value = float(text)
+        except ValueError:
+            raise InputError(f"{flag}: {text!r} is not a number", hint="e.g. 0.5 or 2") from None
+        if not math.isfinite(value):
+            raise InputError(f"{flag} must be a finite number, got {text}", hint="e.g. 0.5 or 2")
+        return value
+
+    return parse
+
+
+def seed_option(flag: str):  # noqa: ANN201
+    """An argparse type: a noise seed 0..2**32-1 (the GLSL hashes take a 32-bit uint)."""
+    def parse(text: str) -> int:
+        from shaderworks.noise.api import check_seed
+
+        return check_seed(_integer(flag, text, "0..4294967295"), place=flag)
+
+    return parse
+
+
+def port_option(text: str) -> int:
+    """``--port``: a TCP port 0..65535."""
+    from shaderworks.gui import check_port
+
+    return check_port(_integer("--port", text, "0..65535"), place="--port")
+
+
+def choice(flag: str, choices: Sequence[str], normalise: Any = None):  # noqa: ANN201
+    """An argparse type: one of ``choices`` (any case), with a did-you-mean for typos."""
+
+    def parse(text: str) -> str:
+        key = text.strip().lower()
+        if key in choices:
+            return key
+        close = did_you_mean(key, list(choices))
+        listing = "accepted: " + ", ".join(choices)
+        raise InputError(
+            f"{flag}: unknown value {text!r}", hint=f"{close} {listing}" if close else listing
+        )
+
+    return parse
+
+
+def output_primitive(flag: str):  # noqa: ANN201
+    """An argparse type: a geometry shader output type (also its legacy enum names)."""
+    def parse(text: str) -> str:
+        from shaderworks.glsl.legacy import normalize_primitive
+
+        try:
+            return normalize_primitive(text, "output")
+        except ShaderworksError as exc:
+            outputs = vocabulary.GEOMETRY_OUTPUTS
+            close = did_you_mean(text.strip().lower(), list(outputs))
+            listing = "accepted: " + ", ".join(outputs)
+            raise InputError(
+                f"{flag}: {exc.message}", hint=f"{close} {listing}" if close else listing
+            ) from None
+
+    return parse
+
+
+def draw_primitive(flag: str):  # noqa: ANN201
+    """An argparse type: a draw primitive in any form the legacy converter reads
+    (``triangles``, ``GL_TRIANGLES_ADJACENCY_EXT``)."""
+    def parse(text: str) -> str:
+        from shaderworks.glsl.legacy import normalize_primitive
+
+        try:
+            normalize_primitive(text)
+        except ShaderworksError as exc:
+            raise InputError(f"{flag}: {exc.message}", hint=exc.hint) from None
+        return text
+
+    return parse
+
+
+def unit_float(flag: str):  # noqa: ANN201
+    """An argparse type: a number from 0 to 1."""
+
+    def parse(text: str) -> float:
+        value = finite_float(flag)(text)
+        if not 0.0 <= value <= 1.0:
+            raise InputError(f"{flag} must be between 0 and 1, got {text}")
+        return value
+
+    return parse
+
+
+def _max_vertices():  # noqa: ANN202
+    return positive_int(
+        "--max-vertices",
+        vocabulary.MAX_GEOMETRY_VERTICES_OUT,
+        "GL_MAX_GEOMETRY_OUTPUT_VERTICES, the most a geometry shader may emit per input "
+        "primitive (`shaderworks doctor` shows your driver's)",
+    )
+
+
+def worley_k(text: str) -> int | str:
+    """``--k``: F_k for k in 1..4, or ``all``."""
+    if text.strip().lower() == "all":
+        return "all"
+    value = _integer("--k", text, "1, 2, 3, 4 or all")
+    if not 1 <= value <= 4:
+        raise InputError(f"--k must be 1, 2, 3, 4 or all, got {value}", hint="F1 is the nearest")
+    return value
+
+
+_IDENTIFIER = re.compile(r"[A-Za-z_][A-Za-z0-9_]*")
+
+
 def parse_defines(items: Sequence[str]) -> dict[str, str]:
     defines: dict[str, str] = {}
     for item in items:
         name, _, value = item.partition("=")
+        name = name.strip()
         if not name:
             raise InputError(f"-D {item!r}: missing name", hint="write -D NAME or -D NAME=VALUE")
+        if not _IDENTIFIER.fullmatch(name):
+            raise InputError(
+                f"-D {item!r}: {name!r} is not a macro name",
+                hint="write -D NAME or -D NAME=VALUE, NAME a C identifier (letters, digits, _; "
+                "not starting with a digit)",
+            )
+        if "\n" in value or "\r" in value:
+            raise InputError(f"-D {item!r}: a macro value must be one line")
         defines[name] = value
     return defines
 
@@ -138,6 +293,7 @@ def _add_shader_options(parser: argparse.ArgumentParser) -> None:
     )
     group.add_argument(
         "--output-primitive",
+        type=output_primitive("--output-primitive"),
         metavar="TYPE",
         help="legacy geometry shaders (GL_EXT_geometry_shader4): output type "
         + ", ".join(vocabulary.GEOMETRY_OUTPUTS)
@@ -145,7 +301,7 @@ def _add_shader_options(parser: argparse.ArgumentParser) -> None:
     )
     group.add_argument(
         "--max-vertices",
-        type=positive_int("--max-vertices"),
+        type=_max_vertices(),
         metavar="N",
         help="legacy geometry shaders: GL_GEOMETRY_VERTICES_OUT (counted from EmitVertex() "
         "calls in straight-line code when omitted)",
@@ -187,7 +343,9 @@ def _add_render_options(parser: argparse.ArgumentParser) -> None:
     parser.add_argument(
         "--clear", default="0,0,0,0", help="background colour r,g,b,a or #rrggbb (default 0,0,0,0)"
     )
-    parser.add_argument("--time", type=float, default=0.0, help="value of the time uniforms")
+    parser.add_argument(
+        "--time", type=finite_float("--time"), default=0.0, help="value of the time uniforms"
+    )
     parser.add_argument(
         "--frames",
         type=positive_int("--frames"),
@@ -244,14 +402,20 @@ def build_parser() -> argparse.ArgumentParser:
         help="the stage (default: from the suffix .vert/.geom/.frag or the code)",
     )
     convert.add_argument(
-        "--primitive", default=None, help="geometry input primitive (default: guessed)"
+        "--primitive",
+        type=draw_primitive("--primitive"),
+        default=None,
+        help="geometry input primitive (default: guessed)",
     )
     convert.add_argument(
-        "--output-primitive", default=None, help="geometry output type (default: triangle_strip)"
+        "--output-primitive",
+        type=output_primitive("--output-primitive"),
+        default=None,
+        help="geometry output type (default: triangle_strip)",
     )
     convert.add_argument(
         "--max-vertices",
-        type=positive_int("--max-vertices"),
+        type=_max_vertices(),
         default=None,
         help="GL_GEOMETRY_VERTICES_OUT (default: counted from EmitVertex() calls)",
     )
@@ -270,32 +434,57 @@ def build_parser() -> argparse.ArgumentParser:
     noise.add_argument("--depth", type=positive_int("--depth"), help="a 3D grid of this depth")
     noise.add_argument(
         "--scale",
-        type=float,
+        type=positive_float("--scale"),
         default=8.0,
         help="lattice cells across the width; cells stay square (default 8)",
     )
-    noise.add_argument("--offset", type=float, default=0.0, help="shift of the grid's origin")
-    noise.add_argument("--seed", type=int, default=0, help="seed of the hash")
+    noise.add_argument(
+        "--offset", type=finite_float("--offset"), default=0.0, help="shift of the grid's origin"
+    )
+    noise.add_argument(
+        "--seed", type=seed_option("--seed"), default=0, help="seed of the hash (0..2**32-1)"
+    )
     noise.add_argument(
         "--octaves",
-        type=positive_int("--octaves"),
+        type=positive_int(
+            "--octaves", MAX_OCTAVES, "more octaves than float32 resolves add nothing but time"
+        ),
         help="octaves of a fractal sum (default 5 for fbm, turbulence, ridged); with value, "
         "perlin or simplex, more than 1 means their fBm",
     )
-    noise.add_argument("--lacunarity", type=float, default=2.0, help="frequency factor per octave")
-    noise.add_argument("--persistence", type=float, default=0.5, help="amplitude factor per octave")
+    noise.add_argument(
+        "--lacunarity",
+        type=positive_float("--lacunarity"),
+        default=2.0,
+        help="frequency factor per octave",
+    )
+    noise.add_argument(
+        "--persistence",
+        type=positive_float("--persistence"),
+        default=0.5,
+        help="amplitude factor per octave",
+    )
     noise.add_argument(
         "--tile",
         action="store_true",
         help="seamless tiling (perlin or simplex, also with --octaves; --scale and "
         "--lacunarity must be whole)",
     )
-    noise.add_argument("--k", default="1", help="Worley: F_k, k in 1..4, or 'all' (for .npy)")
     noise.add_argument(
-        "--metric", default="euclidean", help="Worley: euclidean, manhattan, chebyshev"
+        "--k", type=worley_k, default=1, help="Worley: F_k, k in 1..4, or 'all' (for .npy)"
     )
-    noise.add_argument("--jitter", type=float, default=1.0, help="Worley: 0 regular .. 1 random")
-    noise.add_argument("--backend", default="gl", help="gl (default) or numpy")
+    noise.add_argument(
+        "--metric",
+        type=choice("--metric", WORLEY_METRICS),
+        default="euclidean",
+        help="Worley: " + ", ".join(WORLEY_METRICS),
+    )
+    noise.add_argument(
+        "--jitter", type=unit_float("--jitter"), default=1.0, help="Worley: 0 regular .. 1 random"
+    )
+    noise.add_argument(
+        "--backend", type=choice("--backend", ("gl", "numpy")), default="gl", help="gl or numpy"
+    )
     noise.add_argument("-o", "--output", default="out/noise.png", help="output .png, .exr or .npy")
 
     noise_report = sub.add_parser(
@@ -309,9 +498,20 @@ def build_parser() -> argparse.ArgumentParser:
     )
     noise_report.add_argument("-o", "--output", default="out/noise-report", help="output folder")
     noise_report.add_argument(
-        "--size", type=positive_int("--size"), default=512, help="side of the sample images"
+        "--size",
+        type=bounded_int(
+            "--size",
+            REPORT_MIN_SIZE,
+            REPORT_MAX_SIZE,
+            f"below {REPORT_MIN_SIZE} the statistics mean nothing; above {REPORT_MAX_SIZE} "
+            "every kind's images and spectra take gigabytes",
+        ),
+        default=512,
+        help="side of the sample images",
     )
-    noise_report.add_argument("--seed", type=int, default=0, help="seed of the noises")
+    noise_report.add_argument(
+        "--seed", type=seed_option("--seed"), default=0, help="seed of the noises (0..2**32-1)"
+    )
 
     rng_report = sub.add_parser(
         "rng-report",
@@ -329,10 +529,25 @@ def build_parser() -> argparse.ArgumentParser:
         "spectral",
         help="Knuth's spectral test of the LCG x' = (A x + C) mod M, exactly",
     )
-    spectral.add_argument("a", type=int, help="multiplier A")
-    spectral.add_argument("m", type=int, help="modulus M")
-    spectral.add_argument("--c", type=int, default=0, help="increment C (default 0)")
-    spectral.add_argument("--t-max", type=int, default=6, help="highest dimension (default 6)")
+    spectral.add_argument(
+        "a", type=bounded_int("the multiplier A", 1), help="multiplier A (0x.. for hex)"
+    )
+    spectral.add_argument(
+        "m", type=bounded_int("the modulus M", 2), help="modulus M (0x.. for hex)"
+    )
+    spectral.add_argument("--c", type=bounded_int("--c", 0), default=0, help="increment C (0..M-1)")
+    spectral.add_argument(
+        "--t-max",
+        type=bounded_int(
+            "--t-max",
+            2,
+            SPECTRAL_MAX_T,
+            f"the exact search grows about tenfold per dimension: t = {SPECTRAL_MAX_T} takes "
+            "seconds, t = 14 half a minute, t = 20 days",
+        ),
+        default=6,
+        help=f"highest dimension, 2..{SPECTRAL_MAX_T} (default 6)",
+    )
 
     gui = sub.add_parser(
         "gui",
@@ -342,7 +557,9 @@ def build_parser() -> argparse.ArgumentParser:
         "shows the --set options that reproduce the picture. Ctrl-C stops it.",
     )
     gui.add_argument("project", help="a project folder or shaderworks.toml")
-    gui.add_argument("--port", type=int, default=8765, help="port on 127.0.0.1 (0: any free)")
+    gui.add_argument(
+        "--port", type=port_option, default=8765, help="port on 127.0.0.1, 0..65535 (0: any free)"
+    )
 
     new = sub.add_parser("new", help="create a new two-pass project folder")
     new.add_argument("name", help="folder to create")
@@ -385,7 +602,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         args_list = ["--debug", *(a for a in args_list if a != "--debug")]
     try:
         parser = build_parser()
-        args = parser.parse_args(args_list)
+        args = parser.parse_args(_attach_negative_values(parser, args_list))
         if args.command is None:
             parser.print_help()
             return 0
@@ -406,6 +623,39 @@ def main(argv: Sequence[str] | None = None) -> int:
     except BrokenPipeError:  # `shaderworks doctor | head`: the reader left, nothing is wrong
         sys.stderr.close()
         return 0
+
+
+_NEGATIVE_VALUE = re.compile(r"-(\d|\.\d|inf|nan)", re.IGNORECASE)
+
+
+def _value_options(parser: argparse.ArgumentParser) -> set[str]:
+    """The option strings of every option (of every command) that takes a value."""
+    found: set[str] = set()
+    for action in parser._actions:  # argparse has no public accessor
+        if isinstance(action, argparse._SubParsersAction):
+            for sub in action.choices.values():
+                found |= _value_options(sub)
+        elif action.option_strings and action.nargs != 0:
+            found.update(action.option_strings)
+    return found
+
+
+def _attach_negative_values(parser: argparse.ArgumentParser, argv: list[str]) -> list[str]:
+    """``--size -5x5`` as ``--size=-5x5``: argparse takes ``-5x5`` for an unknown option and
+    answers "expected one argument"; attached, the option's own check names the bad value."""
+    options = _value_options(parser)
+    result: list[str] = []
+    i = 0
+    while i < len(argv):
+        token = argv[i]
+        following = argv[i + 1] if i + 1 < len(argv) else None
+        if token in options and following is not None and _NEGATIVE_VALUE.match(following):
+            result.append(f"{token}={following}" if token.startswith("--") else token + following)
+            i += 2
+            continue
+        result.append(token)
+        i += 1
+    return result
 
 
 def _print_error(exc: ShaderworksError) -> None:

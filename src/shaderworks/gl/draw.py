@@ -461,8 +461,14 @@ def draw(
     place: str = "--set",
     places: Mapping[str, str] | None = None,
     instances: int = 1,
-) -> None:
-    """Clear (as the state says) and draw ``mesh`` into ``target``."""
+    count_samples: bool = False,
+) -> int | None:
+    """Clear (as the state says) and draw ``mesh`` into ``target``.
+
+    With ``count_samples`` returns how many samples passed (a GL samples-passed query: 0
+    means no fragment was drawn, see :func:`shaderworks.diagnose.coverage_warning`);
+    otherwise returns None.
+    """
     session().collect()
     vao, count = vertex_array(compiled, mesh, primitive)
     apply_uniforms(compiled, matrices, uniforms, textures or {}, place=place, places=places)
@@ -478,4 +484,10 @@ def draw(
         fbo.clear(depth=1.0)
         fbo.color_mask = mask
     apply_state(state)
-    vao.render(MODES[primitive], vertices=count, instances=instances)
+    if not count_samples:
+        vao.render(MODES[primitive], vertices=count, instances=instances)
+        return None
+    query = get_context().query(samples=True)
+    with query:
+        vao.render(MODES[primitive], vertices=count, instances=instances)
+    return int(query.samples)

@@ -42,12 +42,80 @@ def _kind(kind: str) -> tuple[Any, Any, dict[str, Any]]:
     return module, getattr(module, function_name), fixed
 
 
+SEED_RANGE = (0, 2**32 - 1)
+"""Seeds the public API takes: the GLSL hashes take a 32-bit uint, so a larger (or negative)
+seed would wrap onto another seed's noise."""
+_AXES = "xyzw"
+
+
+def check_seed(seed: object, place: str = "seed") -> int:
+    """``seed`` as an int, or an :class:`InputError` naming ``place`` and the range."""
+    low, high = SEED_RANGE
+    if isinstance(seed, bool) or not isinstance(seed, int | np.integer):
+        raise InputError(f"the seed must be a whole number, got {seed!r}", place=place)
+    if not low <= int(seed) <= high:
+        raise InputError(
+            f"the seed must be between {low} and {high}, got {seed}",
+            place=place,
+            hint="the noise hashes take a 32-bit unsigned seed; a larger or negative one would "
+            f"wrap onto another seed's noise (seed % 2**32 = {int(seed) % 2**32})",
+        )
+    return int(seed)
+
+
+def _finite_number(value: object, place: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float | np.integer | np.floating):
+        raise InputError(f"expected a number, got {value!r}", place=place)
+    if not np.isfinite(value):
+        raise InputError(f"{value} is not a finite number", place=place)
+    return float(value)
+
+
+def _points(axes: Sequence[Any]) -> list[Any]:
+    """The given coordinate arrays, checked: numbers, finite, of shapes that broadcast."""
+    coords: list[Any] = []
+    for name, axis in zip(_AXES, axes, strict=False):
+        if axis is None:
+            continue
+        try:
+            array = np.asarray(axis)
+            if array.dtype.kind not in "fiu":  # lists, objects, strings: numbers or an error
+                array = array.astype(np.float64)
+        except (TypeError, ValueError):
+            raise InputError(
+                f"coordinates must be numbers or arrays of numbers, got {type(axis).__name__}",
+                place=name,
+            ) from None
+        bad = ~np.isfinite(array) if array.dtype.kind == "f" else None
+        if bad is not None and bad.any():
+            first = tuple(int(i) for i in np.argwhere(bad)[0])
+            where = f" at index {first}" if first else ""
+            raise InputError(
+                f"coordinates must be finite: {array[bad].flat[0]}{where}",
+                place=name,
+                hint="replace NaN and inf before evaluating noise (np.nan_to_num)",
+            )
+        coords.append(axis)
+    if not coords:
+        raise InputError("give at least one coordinate array")
+    shapes = [np.shape(a) for a in coords]
+    try:
+        np.broadcast_shapes(*shapes)
+    except ValueError:
+        shown = ", ".join(str(s) for s in shapes)
+        raise InputError(
+            f"coordinate arrays do not broadcast together: {shown}",
+            hint="give arrays of one shape (or shapes NumPy can broadcast, e.g. np.meshgrid)",
+        ) from None
+    return coords
+
+
 def _evaluate(kind: str, axes: Sequence[Any], backend: str, options: dict[str, Any]) -> Any:
     _check_backend(backend)
     module, function, fixed = _kind(kind)
-    coords = [a for a in axes if a is not None]
-    if not coords:
-        raise InputError("give at least one coordinate array")
+    if "seed" in options:
+        options["seed"] = check_seed(options["seed"])
+    coords = _points(axes)
     if backend == "numpy":
         return function(*coords, **options)
     from shaderworks.noise.gl_backend import evaluate_call
@@ -198,8 +266,10 @@ def warped(
 
 def _per_axis(value: float | Sequence[float], count: int, name: str) -> tuple[float, ...]:
     if isinstance(value, int | float | np.integer | np.floating):
-        return (float(value),) * count
-    values = tuple(float(v) for v in value)
+        return (_finite_number(value, name),) * count
+    if isinstance(value, str | bytes) or not isinstance(value, Sequence | np.ndarray):
+        raise InputError(f"{name} needs 1 or {count} numbers, got {value!r}", place=name)
+    values = tuple(_finite_number(v, name) for v in value)
     if len(values) != count:
         raise InputError(f"{name} needs 1 or {count} numbers, got {len(values)}", place=name)
     return values
@@ -224,15 +294,27 @@ def grid(
     """
     _check_backend(backend)
     module, function, fixed = _kind(kind)
-    dims = tuple(int(s) for s in shape)
+    try:
+        dims = tuple(int(s) for s in shape)
+    except (TypeError, ValueError):
+        dims = ()
     if len(dims) not in (2, 3) or min(dims) < 1:
         raise InputError(
-            f"grid shape must be (H, W) or (D, H, W), got {tuple(shape)}", place="shape"
+            f"grid shape must be (H, W) or (D, H, W) of positive sizes, got {shape!r}",
+            place="shape",
         )
     d = len(dims)
     sizes = dims[::-1]  # W, H[, D]: axis order x, y, z
     scales = _per_axis(scale, d, "scale")
     offsets = _per_axis(offset, d, "offset")
+    if min(scales) <= 0:
+        raise InputError(
+            f"the scale must be above 0, got {scale}",
+            place="scale",
+            hint="scale counts lattice cells across the grid: 0 samples one point everywhere",
+        )
+    if "seed" in options:
+        options["seed"] = check_seed(options["seed"])
     step = tuple(s / n for s, n in zip(scales, sizes, strict=True))
     if tile:
         if kind not in _TILEABLE:

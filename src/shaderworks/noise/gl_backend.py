@@ -208,6 +208,11 @@ def evaluate(
     pts = np.asarray(points, dtype=np.float32)
     if pts.ndim == 1:
         pts = pts[:, None]
+    if pts.ndim != 2:
+        raise InputError(
+            f"points must be an (N, d) array (or (N,) for d = 1), got shape {pts.shape}",
+            place="points",
+        )
     count, dimension = pts.shape
     if not 1 <= dimension <= 4:
         raise InputError(f"points must have 1 to 4 coordinates each, got {dimension}")

@@ -68,7 +68,14 @@ def _canonical(v: list[int] | Vector) -> Vector:
     return tuple(v)
 
 
-def _check(a: int, m: int, t_max: int) -> None:
+MAX_T = 12
+"""The highest dimension :func:`spectral_test` takes. The exhaustive search grows about
+tenfold per dimension: measured on the project's 2-core machine, t = 12 takes 0.5-2 s for
+RANDU, MINSTD, drand48 and Knuth's 64-bit MMIX generator, t = 13 takes 6-17 s and t = 14
+20-40 s, so anything above 12 is minutes to hours (Knuth tabulates t <= 6)."""
+
+
+def _check(a: int, m: int, t_max: int, c: int = 0) -> None:
     if isinstance(a, bool) or isinstance(m, bool) or not isinstance(a, int):
         raise InputError(f"the multiplier must be an integer, got {a!r}", place="spectral test")
     if not isinstance(m, int) or m < 2:
@@ -81,8 +88,19 @@ def _check(a: int, m: int, t_max: int) -> None:
             hint="the spectral test needs a relatively prime to m",
             place="spectral test",
         )
-    if not isinstance(t_max, int) or t_max < 2:
-        raise InputError(f"t_max must be an integer >= 2, got {t_max!r}", place="spectral test")
+    if isinstance(t_max, bool) or not isinstance(t_max, int) or not 2 <= t_max <= MAX_T:
+        raise InputError(
+            f"t_max must be an integer from 2 to {MAX_T}, got {t_max!r}",
+            place="spectral test",
+            hint=f"the exact search grows about tenfold per dimension: t = {MAX_T} takes "
+            "seconds, t = 14 already half a minute, t = 20 would run for days",
+        )
+    if isinstance(c, bool) or not isinstance(c, int) or not 0 <= c < m:
+        raise InputError(
+            f"the increment c must be an integer with 0 <= c < m, got c={c!r}, m={m}",
+            place="spectral test",
+            hint="c is taken modulo m: give its residue",
+        )
 
 
 def _box_search(u: list[list[int]], v: list[list[int]], m: int, s: int, best: Vector):
@@ -366,7 +384,7 @@ def spectral_test(a: int, m: int, c: int = 0, t_max: int = 6) -> SpectralResult:
     ``c`` does not change the lattice (only shifts it), hence not nu_t; it is used to
     place the planes when counting them.
     """
-    _check(a, m, t_max)
+    _check(a, m, t_max, c)
     nu2, vectors = _algorithm_s(a, m, t_max)
     return SpectralResult(a=a, m=m, c=int(c), t_max=t_max, nu_squared=nu2, vectors=vectors)
 
