@@ -464,6 +464,14 @@ def _convert(atom: object, kind: str, what: str, context: str, place: str | None
         else cast(float | int, atom)  # _flatten only lets numbers, bools and strings through
     )
     if kind in "fd":
+        if not math.isfinite(number):
+            # a NaN or inf uniform turns every result it touches into NaN: a silent black
+            # or garbage picture, so it is refused like a non-number
+            raise UniformError(
+                f"{what}: {_show(atom)} is not a finite number{context}",
+                place=place,
+                hint="give a finite number such as 0.5 or 1e6",
+            )
         return float(number)
     if isinstance(number, float):
         if not number.is_integer():

@@ -259,7 +259,16 @@ def parse_defines(items: Sequence[str]) -> dict[str, str]:
 def parse_sets(items: Sequence[str]) -> dict[str, str]:
     from shaderworks.uniform_values import parse_set_option
 
-    return dict(parse_set_option(item) for item in items)
+    values: dict[str, str] = {}
+    for item in items:
+        name, value = parse_set_option(item)
+        if name in values and values[name] != value:
+            raise InputError(
+                f"--set {name} given twice ({values[name]!r} and {value!r})",
+                hint="give each uniform once",
+            )
+        values[name] = value
+    return values
 
 
 def parse_primitive(text: str) -> str:

@@ -4,8 +4,9 @@ from __future__ import annotations
 
 import warnings
 import weakref
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
+from typing import Any
 
 import moderngl
 import numpy as np
@@ -207,7 +208,7 @@ def check_geometry_input(compiled: CompiledProgram, primitive: str) -> None:
     if takes is None or takes == gives:
         return
     fitting = [name for name, kind in PRIMITIVE_CLASS.items() if kind == takes]
-    stage = compiled.stages.get("geometry")  # type: ignore[call-overload]
+    stage = compiled.stages.get("geometry")
     shader = f"the geometry shader {stage.name}" if stage is not None else "the geometry shader"
     raise InputError(
         f"{shader} takes {takes} (layout({takes}) in;) but the draw sends it {gives} "
@@ -338,7 +339,18 @@ def builtin_fits(fed_type: str, declared_type: str, array_length: int = 1) -> bo
 
 
 _SQUARE = {"mat2": 2, "mat3": 3, "mat4": 4}
-_NUMBER_CASTS = {"f": float, "d": float, "i": int, "u": lambda v: max(0, int(v))}
+
+
+def _to_uint(value: object) -> int:
+    return max(0, int(value))  # type: ignore[call-overload]  # a number of ours
+
+
+_NUMBER_CASTS: dict[str, Callable[[Any], float | int]] = {
+    "f": float,
+    "d": float,
+    "i": int,
+    "u": _to_uint,
+}
 
 
 def fit_builtin(name: str, value: object, fed_type: str, declared_type: str) -> object:
