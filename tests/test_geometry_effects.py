@@ -121,7 +121,8 @@ def test_emit_count_zero_destroys_the_points(gl) -> None:
         size=(64, 64),
         camera=Camera(eye=(0.0, 0.0, 3.0), target=(0.0, 0.0, 0.0)),
     )
-    none = sw.render(**options, uniforms={"EmitCount": 0, "Size": 0.15})
+    with pytest.warns(UserWarning, match="no fragment was drawn"):  # said, not silent
+        none = sw.render(**options, uniforms={"EmitCount": 0, "Size": 0.15})
     some = sw.render(**options, uniforms={"EmitCount": 1, "Size": 0.15})
     assert np.all(none == 0.0)  # the clear colour everywhere: no primitive was drawn
     assert (some[..., 3] > 0).sum() > 25

@@ -15,6 +15,7 @@ from typing import TYPE_CHECKING, TypedDict
 
 import numpy as np
 
+from shaderworks.diagnose import coverage_warning
 from shaderworks.errors import InputError, did_you_mean
 from shaderworks.gl import draw as gl_draw
 from shaderworks.gl.context import get_context
@@ -366,6 +367,7 @@ class Renderer:
         self.textures = _sampler_textures(self.compiled, spec.uniforms)
         self.target = lease_target(spec.size, (("color", color_format),), True, "screen")
         self._lease = weakref.finalize(self, return_target, self.target)
+        self._samples: int | None = None  # fragments that passed in the last frame
 
     def close(self) -> None:
         """Give the render target back (the renderer cannot draw afterwards)."""
@@ -387,14 +389,22 @@ class Renderer:
     ) -> np.ndarray:
         """Like :meth:`frame`, read back as 8-bit (H, W, components): 3 drops alpha (video)."""
         self._draw(time=time, frame=frame, camera=camera)
-        return self.target.read_uint8(components=components)
+        image = self.target.read_uint8(components=components)
+        coverage_warning(image, samples=self._samples, stacklevel=3)
+        return image
 
     def frame(
         self, *, time: float | None = None, frame: int | None = None, camera: Camera | None = None
     ) -> Image:
-        """Draw a frame and read it back as float32 (H, W, 4), row 0 at the top."""
+        """Draw a frame and read it back as float32 (H, W, 4), row 0 at the top.
+
+        A frame in which no fragment was drawn, or every pixel is NaN, warns
+        (:func:`shaderworks.diagnose.coverage_warning`) with the likely causes.
+        """
         self._draw(time=time, frame=frame, camera=camera)
-        return as_image(self.target.read())
+        image = as_image(self.target.read())
+        coverage_warning(image, samples=self._samples, stacklevel=3)
+        return image
 
     def _draw(
         self, *, time: float | None = None, frame: int | None = None, camera: Camera | None = None
@@ -405,7 +415,7 @@ class Renderer:
         state = spec.frame_state(time=time, frame=frame)
         if camera is not None:
             state.camera = camera
-        gl_draw.draw(
+        self._samples = gl_draw.draw(
             self.compiled,
             spec.mesh,
             spec.primitive,
@@ -415,6 +425,7 @@ class Renderer:
             uniforms=spec.uniforms,
             textures=self.textures,
             place=spec.place,
+            count_samples=True,
         )
 
 

@@ -61,7 +61,8 @@ def _diagnose(
 ) -> str | None:
     if image.size == 0:
         return None
-    if image.dtype.kind == "f" and bool(np.isnan(image).all()):
+    # all-NaN is rare: look at one pixel before scanning the whole picture
+    if image.dtype.kind == "f" and np.isnan(image.flat[0]) and bool(np.isnan(image).all()):
         return f"{what}: every pixel is NaN; likely causes: " + "; ".join(NAN_CAUSES)
     if samples is not None:
         if samples > 0:

@@ -499,7 +499,19 @@ def draw(
     if not count_samples:
         vao.render(MODES[primitive], vertices=count, instances=instances)
         return None
-    query = get_context().query(samples=True)
+    query = _sample_query()
     with query:
         vao.render(MODES[primitive], vertices=count, instances=instances)
     return int(query.samples)
+
+
+_SAMPLE_QUERIES: dict[int, moderngl.Query] = {}
+
+
+def _sample_query() -> moderngl.Query:
+    """One samples-passed query per context, reused by every draw that counts."""
+    ctx = get_context()
+    query = _SAMPLE_QUERIES.get(id(ctx))
+    if query is None:
+        query = _SAMPLE_QUERIES[id(ctx)] = ctx.query(samples=True)
+    return query
