@@ -60,3 +60,37 @@ def test_gui_serves_controls_page_and_renders(gl) -> None:
         assert fetch(server, "/render.png")[0] == 200
     finally:
         server.server_close()
+
+
+# Each iteration costs 80 transcendentals per pixel: Heavy=60000 takes tens of seconds.
+HEAVY_FRAGMENT = (
+    "#version 330 core\nuniform int Heavy; // @ui min=1 max=65000 default=1\n"
+    "out vec4 color;\nvoid main() {\n  float acc = gl_FragCoord.x;\n"
+    "  for (int i = 0; i < Heavy; i++) {\n"
+    + "    acc = sin(acc * 1.0001 + float(i)) + cos(acc);\n" * 40
+    + "  }\n  color = vec4(0.5, 0.25, step(1e30, abs(acc)), 1.0);  // acc used: no folding\n}\n"
+)
+
+
+def test_gui_survives_a_render_that_hangs(tmp_path: Path, monkeypatch, gl) -> None:  # noqa: ANN001
+    """The server makes no GL call itself: a runaway render costs the worker process only."""
+    import shaderworks.gui as gui
+
+    (tmp_path / "heavy.frag").write_text(HEAVY_FRAGMENT)
+    (tmp_path / "shaderworks.toml").write_text(
+        '[project]\nname = "heavy"\nsize = [32, 32]\n\n[[passes]]\nfragment = "heavy.frag"\n'
+    )
+    server = make_server(tmp_path, port=0)
+    try:
+        assert fetch(server, "/render.png?Heavy=1")[0] == 200
+        first = server.worker.pid
+        monkeypatch.setattr(gui, "RENDER_TIMEOUT_S", 1.5)
+        status, message = fetch(server, "/render.png?Heavy=60000")  # minutes of work
+        assert status == 500 and b"ran past 1.5 s" in message
+        monkeypatch.setattr(gui, "RENDER_TIMEOUT_S", 60.0)
+        status, body = fetch(server, "/render.png?Heavy=2")  # a fresh worker answers
+        assert status == 200 and server.worker.pid != first
+        pixel = np.asarray(Image.open(io.BytesIO(body)).convert("RGB"))[0, 0]
+        assert abs(int(pixel[0]) - 128) <= 1
+    finally:
+        server.server_close()

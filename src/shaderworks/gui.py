@@ -5,21 +5,30 @@ shaders' annotations; every change re-renders the project (through the same runn
 CLI) and shows the picture, plus the ``--set`` options that reproduce it on the command
 line. Nothing is written to the user's files.
 
-The server handles one request at a time in the thread that owns the GL context (an EGL
-context is current in one thread only).
+The server itself makes no GL call: every compile and render runs in a
+:class:`~shaderworks.gl.worker.ProcessGLWorker`, so a shader that crashes the driver or
+hangs it only restarts that child process (the page shows the error, the server keeps
+serving). It handles one request at a time.
 """
 
 from __future__ import annotations
 
 import html
 import json
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from http.server import BaseHTTPRequestHandler, HTTPServer
 from pathlib import Path
 from typing import Any
 from urllib.parse import parse_qs, urlparse
 
-from shaderworks.errors import InputError, ShaderworksError, UniformError, did_you_mean
+from shaderworks.errors import (
+    GLWorkerError,
+    InputError,
+    ShaderworksError,
+    UniformError,
+    did_you_mean,
+)
+from shaderworks.gl.worker import ProcessGLWorker
 from shaderworks.image import png_bytes
 from shaderworks.project.runner import CUBE_SETTINGS, ProjectRunner
 
@@ -161,8 +170,45 @@ def page(runner: ProjectRunner) -> str:
     )
 
 
+# -- what runs in the GL worker process: one runner per project, kept between requests ----
+
+_RUNNERS: dict[str, ProjectRunner] = {}
+
+RENDER_TIMEOUT_S = 120.0
+"""How long one compile or render may take before the worker process is replaced."""
+
+
+def _runner(project: str) -> ProjectRunner:
+    runner = _RUNNERS.get(project)
+    if runner is None:
+        runner = ProjectRunner.open(project)
+        runner.compile_all()
+        _RUNNERS.clear()  # one project per worker: nothing piles up
+        _RUNNERS[project] = runner
+    return runner
+
+
+def worker_page(project: str) -> str:
+    """The page for ``project`` (runs in the worker)."""
+    return page(_runner(project))
+
+
+def worker_controls(project: str) -> list[dict[str, Any]]:
+    """The controls of ``project`` (runs in the worker)."""
+    return controls(_runner(project))
+
+
+def worker_render_png(project: str, values: Mapping[str, object]) -> bytes:
+    """``project`` rendered with ``values`` as a PNG (runs in the worker)."""
+    runner = _runner(project)
+    check_uniform_names(runner, values)
+    runner.extra_uniforms = dict(values)
+    return png_bytes(runner.render_frame(0))
+
+
 class _Handler(BaseHTTPRequestHandler):
-    runner: ProjectRunner  # set on the subclass made by make_server
+    project: str  # set on the subclass made by make_server
+    worker: ProcessGLWorker
 
     def log_message(self, format: str, *args: object) -> None:  # noqa: A002
         pass  # keep the terminal for the URL and errors
@@ -175,26 +221,34 @@ class _Handler(BaseHTTPRequestHandler):
         self.end_headers()
         self.wfile.write(body)
 
+    def _answer(self, kind: str, work: Callable[..., object], *args: object) -> None:
+        try:
+            result = self.worker.call(work, self.project, *args, timeout=RENDER_TIMEOUT_S)
+        except GLWorkerError as exc:  # the driver crashed or hung: the worker was replaced
+            self._send(500, "text/plain; charset=utf-8", str(exc).encode())
+            return
+        except ShaderworksError as exc:  # a bad value or shader: show it, keep serving
+            self._send(400, "text/plain; charset=utf-8", str(exc).encode())
+            return
+        body = result if isinstance(result, bytes) else str(result).encode()
+        self._send(200, kind, body)
+
     def do_GET(self) -> None:  # noqa: N802 - the http.server API
         url = urlparse(self.path)
         if url.path == "/":
-            self._send(200, "text/html; charset=utf-8", page(self.runner).encode())
+            self._answer("text/html; charset=utf-8", worker_page)
         elif url.path == "/controls.json":
-            body = json.dumps(controls(self.runner)).encode()
-            self._send(200, "application/json", body)
+            self._answer("application/json", _controls_json)
         elif url.path == "/render.png":
             query = parse_qs(url.query, keep_blank_values=False)
             values: dict[str, object] = {k: v[-1] for k, v in query.items()}
-            try:
-                check_uniform_names(self.runner, values)
-                self.runner.extra_uniforms = values
-                image = self.runner.render_frame(0)
-            except ShaderworksError as exc:  # a bad value: show it, keep serving
-                self._send(400, "text/plain; charset=utf-8", str(exc).encode())
-                return
-            self._send(200, "image/png", png_bytes(image))
+            self._answer("image/png", worker_render_png, values)
         else:
             self._send(404, "text/plain", b"not found")
+
+
+def _controls_json(project: str) -> str:
+    return json.dumps(worker_controls(project))
 
 
 def check_uniform_names(runner: ProjectRunner, values: Mapping[str, object]) -> None:
@@ -228,14 +282,34 @@ def check_port(port: object, place: str = "port") -> int:
     return port
 
 
-def make_server(project: str | Path, *, port: int = 8765) -> HTTPServer:
+class GuiServer(HTTPServer):
+    """The GUI's HTTP server; :meth:`server_close` also stops its GL worker process."""
+
+    def __init__(
+        self, address: tuple[str, int], handler: type[_Handler], worker: ProcessGLWorker
+    ) -> None:
+        self.worker = worker  # before binding: a failed bind closes the server at once
+        super().__init__(address, handler)
+
+    def server_close(self) -> None:
+        super().server_close()
+        self.worker.close()
+
+
+def make_server(project: str | Path, *, port: int = 8765) -> GuiServer:
     """An HTTP server on 127.0.0.1 for ``project`` (port 0 picks a free one).
 
-    Raises :class:`InputError` for a port outside 0..65535 and ``OSError`` when the port
-    cannot be listened on (in use, or privileged).
+    The project is compiled once in the GL worker process before serving, so shader errors
+    are reported here. Raises :class:`InputError` for a port outside 0..65535 and
+    ``OSError`` when the port cannot be listened on (in use, or privileged).
     """
     check_port(port)
-    runner = ProjectRunner.open(project)
-    runner.compile_all()  # report shader errors before serving
-    handler = type("ProjectHandler", (_Handler,), {"runner": runner})
-    return HTTPServer(("127.0.0.1", port), handler)
+    folder = str(Path(project).resolve())
+    worker = ProcessGLWorker(name="shaderworks-gui-gl")
+    try:
+        worker.call(worker_controls, folder, timeout=RENDER_TIMEOUT_S)
+        handler = type("ProjectHandler", (_Handler,), {"project": folder, "worker": worker})
+        return GuiServer(("127.0.0.1", port), handler, worker)
+    except BaseException:
+        worker.close()
+        raise
