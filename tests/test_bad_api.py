@@ -325,3 +325,59 @@ def test_a_panorama_file_feeds_a_cube_sampler_from_the_api(tmp_path: Path, gl) -
     )
     image = sw.render(fragment=fragment, uniforms={"sky": str(tmp_path / "sky.png")}, size=(2, 2))
     assert image[0, 0, :3] == pytest.approx((0, 1, 0), abs=1e-2)
+
+
+GEOMETRY_ONLY = [
+    Case(
+        "max-vertices-without-geometry-api",
+        "api",
+        _render(max_vertices=4, size=(2, 2)),
+        r"max_vertices \(--max-vertices\) applies to a geometry shader, and none is given",
+    ),
+    Case(
+        "output-primitive-without-geometry-cli",
+        "cli",
+        ["render", "--fragment", "f.frag", "--output-primitive", "points", "-o", "x.png"],
+        r"output_primitive \(--output-primitive\) applies to a geometry shader",
+        files={"f.frag": WHITE},
+    ),
+    Case(
+        "point-size-zero-cli",
+        "cli",
+        ["render", "--fragment", "f.frag", "--point-size", "0", "-o", "x.png"],
+        r"--point-size must be above 0",
+        files={"f.frag": WHITE},
+    ),
+    Case(
+        "point-size-with-project-cli",
+        "cli",
+        ["render", str(ROOT / "examples" / "outline"), "--point-size", "3", "-o", "x.png"],
+        r"--point-size does not apply to a project",
+    ),
+]
+
+
+@parametrize(GEOMETRY_ONLY)
+def test_geometry_options_need_a_geometry_shader(
+    case: Case, tmp_path: Path, capsys: pytest.CaptureFixture[str], gl
+) -> None:
+    check_case(case, tmp_path, capsys)
+
+
+def test_point_size_reaches_the_draw(tmp_path: Path, gl) -> None:
+    from shaderworks.cli.main import main
+
+    vertex = tmp_path / "p.vert"
+    vertex.write_text(
+        "#version 330 core\nlayout(location = 0) in vec3 vPosition;\n"
+        "void main() { gl_Position = vec4(0.0, 0.0, 0.0, 1.0); }\n"
+    )
+    (tmp_path / "f.frag").write_text(WHITE)
+    covered = []
+    for size in ("1", "5"):
+        out = tmp_path / f"p{size}.npy"
+        argv = ["render", "--vertex", str(vertex), "--fragment", str(tmp_path / "f.frag")]
+        argv += ["--mesh", "cube", "--primitive", "points", "--point-size", size]
+        assert main([*argv, "--size", "16x16", "-o", str(out)]) == 0
+        covered.append(int((np.load(out)[..., 3] > 0).sum()))
+    assert covered == [1, 25]

@@ -208,6 +208,14 @@ def make_draw(
         max_vertices=max_vertices,
         need_fragment=need_fragment,
     )
+    if request.geometry is None and (output_primitive is not None or max_vertices is not None):
+        given = "output_primitive" if output_primitive is not None else "max_vertices"
+        flag = "--" + given.replace("_", "-")
+        raise InputError(
+            f"{given} ({flag}) applies to a geometry shader, and none is given",
+            hint="pass the geometry shader (--geometry, or a --shader file with a "
+            "GEOMETRY_SHADER section), or leave the option out",
+        )
     fullscreen = request.vertex is None
     if mesh is None:
         mesh = "quad" if fullscreen else "sphere"

@@ -67,6 +67,7 @@ def _draw_from_args(args: argparse.Namespace):  # noqa: ANN202
         clear=_clear(args.clear),
         cull=args.cull,
         blend=args.blend,
+        point_size=args.point_size,
         output_primitive=args.output_primitive,
         max_vertices=args.max_vertices,
     )
@@ -99,6 +100,7 @@ _DRAW_OPTIONS = {
     "cull": "none",
     "blend": "none",
     "clear": "0,0,0,0",
+    "point_size": 1.0,
     "time": 0.0,
 }
 

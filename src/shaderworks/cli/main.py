@@ -139,6 +139,7 @@ def finite_float(flag: str):  # noqa: ANN201
 
 def seed_option(flag: str):  # noqa: ANN201
     """An argparse type: a noise seed 0..2**32-1 (the GLSL hashes take a 32-bit uint)."""
+
     def parse(text: str) -> int:
         from shaderworks.noise.api import check_seed
 
@@ -172,6 +173,7 @@ def choice(flag: str, choices: Sequence[str], normalise: Any = None):  # noqa: A
 
 def output_primitive(flag: str):  # noqa: ANN201
     """An argparse type: a geometry shader output type (also its legacy enum names)."""
+
     def parse(text: str) -> str:
         from shaderworks.glsl.legacy import normalize_primitive
 
@@ -191,6 +193,7 @@ def output_primitive(flag: str):  # noqa: ANN201
 def draw_primitive(flag: str):  # noqa: ANN201
     """An argparse type: a draw primitive in any form the legacy converter reads
     (``triangles``, ``GL_TRIANGLES_ADJACENCY_EXT``)."""
+
     def parse(text: str) -> str:
         from shaderworks.glsl.legacy import normalize_primitive
 
@@ -348,6 +351,12 @@ def _add_render_options(parser: argparse.ArgumentParser) -> None:
         choices=vocabulary.BLEND_MODES,
         default="none",
         help="blending with what is already in the target",
+    )
+    parser.add_argument(
+        "--point-size",
+        type=positive_float("--point-size"),
+        default=1.0,
+        help="size in pixels of points drawn without gl_PointSize",
     )
     parser.add_argument(
         "--clear", default="0,0,0,0", help="background colour r,g,b,a or #rrggbb (default 0,0,0,0)"
