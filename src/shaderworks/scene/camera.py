@@ -57,7 +57,7 @@ def look_at(
     side = np.cross(f, u)
     if np.linalg.norm(side) < 1e-9 * max(float(np.linalg.norm(u)), 1e-300):
         raise InputError(
-            f"up {tuple(u)} is parallel to the viewing direction {tuple(np.round(f, 6))}",
+            f"up {_show_vector(u)} is parallel to the viewing direction {_show_vector(f)}",
             hint="choose another up vector, e.g. up=0,0,1",
         )
     s = _unit(side)
@@ -322,3 +322,8 @@ def parse_camera(text: str, *, base: Camera | None = None, place: str = "--camer
             place=place,
         ) from None
     return result
+
+
+def _show_vector(vector: np.ndarray) -> str:
+    """``(0, 1, 0)``: plain numbers for messages (not NumPy reprs)."""
+    return "(" + ", ".join(f"{float(x):.6g}" for x in vector) + ")"
