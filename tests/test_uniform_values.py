@@ -223,7 +223,7 @@ def test_sampler_paths(tmp_path: Path) -> None:
     assert coerce_uniform("Tex", tmp_path / "bricks.png", "sampler2DShadow") == str(
         tmp_path / "bricks.png"
     )
-    with pytest.raises(InputError, match="it is a folder"):
+    with pytest.raises(InputError, match=r"not a regular file \(a folder\)"):
         coerce_uniform("Tex", str(tmp_path), "samplerCube")
     with pytest.raises(InputError, match=re.escape(str(tmp_path))):
         coerce_uniform("Tex", "nope.png", "sampler3D", base_dir=tmp_path)

@@ -42,6 +42,7 @@ from typing import cast
 import numpy as np
 
 from shaderworks.errors import InputError, UniformError
+from shaderworks.filekinds import file_kind
 
 Scalar = float | int | bool
 UniformValue = Scalar | str | tuple[Scalar, ...] | tuple[tuple[Scalar, ...], ...]
@@ -540,9 +541,8 @@ def _sampler_path(
     if base_dir is not None and not path.is_absolute():
         path = Path(base_dir) / path
     if path.exists() and not path.is_file():
-        what_it_is = "it is a folder" if path.is_dir() else "not a regular file (a FIFO or device)"
         raise InputError(
-            f"{what}: {path} is no image file: {what_it_is}",
+            f"{what}: {path} is not a regular file ({file_kind(path.stat().st_mode)})",
             place=place,
             hint="give an image file (PNG, JPEG, EXR...) or a .npy array",
         )

@@ -18,6 +18,7 @@ import moderngl
 import numpy as np
 
 from shaderworks.errors import InputError, UniformError
+from shaderworks.filekinds import file_kind
 from shaderworks.gl.context import capabilities, get_context
 from shaderworks.gl.session import session
 from shaderworks.io.images import load_cube_faces, load_texture_image, load_texture_volume
@@ -309,8 +310,10 @@ def texture_from_file(
     except OSError:
         raise InputError(f"texture file not found: {file}") from None
     if not stat.S_ISREG(info.st_mode):
-        what = "a folder" if stat.S_ISDIR(info.st_mode) else "not a regular file (a FIFO or device)"
-        raise InputError(f"texture file {file} is {what}", hint="give an image or .npy file")
+        raise InputError(
+            f"texture file {file} is not a regular file ({file_kind(info.st_mode)})",
+            hint="give an image or .npy file",
+        )
     key = ("file", str(file.resolve()), filter, wrap)
     cache = session().textures
     hit = cache.get(key)

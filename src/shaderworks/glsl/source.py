@@ -19,6 +19,7 @@ from importlib import resources
 from pathlib import Path
 
 from shaderworks.errors import GLSLError, InputError
+from shaderworks.filekinds import not_regular
 from shaderworks.glsl.preprocessor import (
     Conditions,
     Macro,
@@ -91,19 +92,6 @@ def _max_file_bytes() -> int:
             place=MAX_SHADER_FILE_ENV,
             hint=f"e.g. {MAX_SHADER_FILE_ENV}={4 * MAX_SHADER_FILE_BYTES}",
         ) from None
-
-
-def _not_regular(mode: int) -> str | None:
-    """What a file that is not a regular one is (None for a regular file)."""
-    if stat_mode.S_ISREG(mode):
-        return None
-    if stat_mode.S_ISFIFO(mode):
-        return "a named pipe (FIFO)"
-    if stat_mode.S_ISCHR(mode) or stat_mode.S_ISBLK(mode):
-        return "a device"
-    if stat_mode.S_ISSOCK(mode):
-        return "a socket"
-    return "not a regular file"
 
 
 def _read_shader_file(path: Path, label: str, size: int) -> str:
@@ -184,7 +172,7 @@ def load_source(value: str | os.PathLike[str], *, label: str = "shader") -> Shad
                 f"{label} file not found: {path}",
                 hint="check the path; a shader argument is a file path or GLSL source text",
             )
-        kind = _not_regular(stat.st_mode)
+        kind = not_regular(stat.st_mode)
         if kind is not None:
             # reading a FIFO blocks until someone writes, /dev/zero never ends: never read
             raise InputError(

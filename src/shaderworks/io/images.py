@@ -38,6 +38,7 @@ import numpy as np
 from PIL import Image, UnidentifiedImageError
 
 from shaderworks.errors import InputError
+from shaderworks.filekinds import file_kind
 
 PILLOW_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tga", ".tif", ".tiff", ".webp", ".gif")
 TEXTURE_SUFFIXES = (*PILLOW_SUFFIXES, ".exr", ".npy")
@@ -242,22 +243,11 @@ def _existing_file(path: str | Path) -> Path:
     if not stat.S_ISREG(mode):
         # a FIFO or device would block or never end: never open one
         raise InputError(
-            f"is not a regular file (a {_file_kind(mode)})",
+            f"is not a regular file ({file_kind(mode)})",
             place=str(path),
             hint="name an image file on disk",
         )
     return path
-
-
-def _file_kind(mode: int) -> str:
-    """A word for what a non-regular file is (for messages)."""
-    if stat.S_ISFIFO(mode):
-        return "named pipe"
-    if stat.S_ISCHR(mode) or stat.S_ISBLK(mode):
-        return "device"
-    if stat.S_ISSOCK(mode):
-        return "socket"
-    return "special file"
 
 
 def _load_npy(path: Path) -> np.ndarray:

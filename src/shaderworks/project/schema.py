@@ -143,6 +143,7 @@ from typing import Any, Literal
 import numpy as np
 
 from shaderworks.errors import InputError, ProjectError
+from shaderworks.filekinds import file_kind
 from shaderworks.project import fileformat as _fmt
 from shaderworks.project.fileformat import BUILTIN_MESHES, SCREEN, ProjectFile, json_schema
 from shaderworks.vocabulary import (
@@ -481,7 +482,7 @@ def load_project(path: str | Path) -> Project:
                     f"{shaders[0]}"
                 )
         elif info is not None:
-            message = "is not a regular file (a named pipe or device?), not a project"
+            message = f"is not a regular file ({file_kind(info.st_mode)}), not a project"
         else:
             message = "project folder or file not found"
         raise InputError(message, place=str(path), hint=hint)

@@ -32,6 +32,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import ArrayLike
 
+from shaderworks.filekinds import file_kind
 from shaderworks.names import BUILTIN_MESHES, MESH_FORMATS
 
 from ..errors import MeshError, did_you_mean
@@ -563,7 +564,7 @@ def _load_uncached(spec: str | os.PathLike[str], **options: Any) -> Mesh:
     if mode is not None and not stat.S_ISREG(mode):
         # a FIFO or a device would block or never end: never read one
         raise MeshError(
-            f"{os.fspath(spec)} is not a regular file (a named pipe or device?)",
+            f"{os.fspath(spec)} is not a regular file ({file_kind(mode)})",
             hint="give a mesh file on disk",
         )
     if path.is_file():
