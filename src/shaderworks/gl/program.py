@@ -29,7 +29,7 @@ from shaderworks.glsl.diagnostics import (
     Diagnostic,
     ShaderCompileError,
     format_diagnostics,
-    map_diagnostics,
+    map_reported,
     parse_log,
 )
 from shaderworks.glsl.limits import check_compile_limits
@@ -509,7 +509,8 @@ def _compile_error(message: str, stages: Mapping[Stage, StageSource]) -> ShaderC
     for stage, log in _split_moderngl_error(message):
         diags = parse_log(log)
         if stage is not None and stage in stages:
-            map_diagnostics(diags, stages[stage].origin)  # type: ignore[index]
+            compiled = stages[stage]  # type: ignore[index]
+            map_reported(diags, compiled.text, compiled.origin)
         label = stage or ("link" if linking else "program")
         if first_stage == "program":
             first_stage = label

@@ -15,11 +15,13 @@ from pathlib import Path
 from shaderworks.errors import GLSLError
 
 # Mesa:        0:12(5): error: syntax error
+# Mesa (cpp):  0:12(1): preprocessor error: #error stop
 # Nvidia:      0(12) : error C0000: syntax error
 # ATI/Intel:   ERROR: 0:12: syntax error
 _PATTERNS = (
     re.compile(
-        r"^\s*(?P<src>\d+):(?P<line>\d+)\((?P<col>\d+)\):\s*(?P<sev>error|warning)[^:]*:\s*(?P<msg>.*)$"
+        r"^\s*(?P<src>\d+):(?P<line>\d+)\((?P<col>\d+)\):\s*(?:preprocessor\s+)?"
+        r"(?P<sev>error|warning)[^:]*:\s*(?P<msg>.*)$"
     ),
     re.compile(
         r"^\s*(?P<src>\d+)\((?P<line>\d+)\)\s*:\s*(?P<sev>error|warning)\s*\w*:\s*(?P<msg>.*)$"
@@ -38,6 +40,7 @@ class Diagnostic:
     column: int | None = None
     file: str | None = None  # user's file after mapping
     file_line: int | None = None
+    source: int = 0  # the source string number the driver gave (``#line L S`` sets it)
 
 
 def parse_log(log: str) -> list[Diagnostic]:
@@ -56,6 +59,7 @@ def parse_log(log: str) -> list[Diagnostic]:
                         message=match.group("msg").strip(),
                         line=int(match.group("line")),
                         column=int(col) if col else None,
+                        source=int(match.group("src")),
                     )
                 )
                 break
@@ -114,6 +118,54 @@ def map_diagnostics(
     for diag in diagnostics:
         if diag.line is not None:
             place = origin(diag.line)
+            if place is not None:
+                diag.file, diag.file_line = place
+    return diagnostics
+
+
+_LINE_DIRECTIVE = re.compile(r"^[ \t]*#[ \t]*line[ \t]+(\d+)(?:[ \t]+(\d+))?[ \t]*$")
+_VERSION = re.compile(r"^[ \t]*#[ \t]*version[ \t]+(\d+)", re.MULTILINE)
+
+
+def reported_lines(text: str) -> Callable[[int, int], int | None]:
+    """A function (source number, line the driver reported) -> line of ``text`` (1-based).
+
+    The driver numbers lines as ``#line`` directives in the compiled text say: a shader's
+    own ``#line 100`` makes the next line 100 (GLSL 3.30 and later) or 101 (GLSL 1.10 to
+    1.50). Undoing that lets the line map find the user's file and line again.
+    """
+    from shaderworks.glsl.preprocessor import mask
+
+    version_match = _VERSION.search(text)
+    version = int(version_match.group(1)) if version_match else 110
+    table: dict[tuple[int, int], int] = {}
+    source, current, renumbered = 0, 1, False
+    for index, code in enumerate(mask(text).splitlines(), start=1):
+        table.setdefault((source, current), index)
+        directive = _LINE_DIRECTIVE.match(code)
+        if directive:
+            renumbered = True
+            current = int(directive.group(1)) + (0 if version >= 330 else 1)
+            if directive.group(2) is not None:
+                source = int(directive.group(2))
+        else:
+            current += 1
+    if not renumbered:
+        return lambda _source, line: line  # the driver's lines are the text's own
+    return lambda source_, line: table.get((source_, line))
+
+
+def map_reported(
+    diagnostics: list[Diagnostic],
+    text: str,
+    origin: Callable[[int], tuple[str, int] | None],
+) -> list[Diagnostic]:
+    """:func:`map_diagnostics` for a log about ``text``: undo ``#line`` renumbering first."""
+    lines = reported_lines(text)
+    for diag in diagnostics:
+        if diag.line is not None:
+            compiled = lines(diag.source, diag.line)
+            place = origin(compiled) if compiled is not None else None
             if place is not None:
                 diag.file, diag.file_line = place
     return diagnostics
