@@ -100,10 +100,16 @@ def _default_camera(mesh: Mesh, aspect: float) -> Camera:
     return camera
 
 
-def _camera(value: Camera | str | None) -> Camera | None:
+def _camera(value: object, place: str = "camera") -> Camera | None:
     if value is None or isinstance(value, Camera):
         return value
-    return parse_camera(value)
+    if isinstance(value, str):
+        return parse_camera(value, place=place)
+    raise InputError(
+        f"expected a Camera or a camera string, got {type(value).__name__} {value!r}",
+        place=place,
+        hint="camera='eye=0,0,3;target=0,0,0;fov=45' or sw.Camera(eye=(0, 0, 3))",
+    )
 
 
 class DrawOptions(TypedDict, total=False):
@@ -166,6 +172,7 @@ def make_draw(
     max_vertices: int | None = None,
     project_root: Path | None = None,
     need_fragment: bool = True,
+    camera_place: str = "camera",
 ) -> DrawSpec:
     """Resolve arguments into a :class:`DrawSpec` (compiles nothing yet).
 
@@ -179,6 +186,7 @@ def make_draw(
     unless fragment-only), ``cull``, ``blend``, ``point_size``: pipeline state.
     ``output_primitive`` and ``max_vertices``: for legacy geometry shaders. ``varyings``:
     outputs to capture. ``project_root``: where quoted ``#include``s may reach.
+    ``camera_place`` names the camera option in messages (the CLI passes ``--camera``).
     """
     from shaderworks.scene.primitives import check_primitive
 
@@ -227,7 +235,7 @@ def make_draw(
     if camera is None:
         resolved_camera = _default_camera(resolved_mesh, width / height)
     else:
-        resolved_camera = _camera(camera)
+        resolved_camera = _camera(camera, camera_place)
     state = gl_draw.PassState(
         clear=clear, depth_test=depth_test, cull=cull, blend=blend, point_size=point_size
     )
@@ -342,7 +350,9 @@ def _known_options(options: Mapping[str, object], allowed: Sequence[str]) -> Non
             raise OptionError(f"unknown option {name!r}", hint=hint)
 
 
-def _sampler_textures(compiled: CompiledProgram, uniforms: Mapping[str, object]) -> dict:
+def _sampler_textures(
+    compiled: CompiledProgram, uniforms: Mapping[str, object], place: str = "uniforms"
+) -> dict:
     """Sampler uniforms given a file path become textures loaded from that file."""
     from shaderworks.uniform_values import coerce_uniform
 
@@ -351,9 +361,11 @@ def _sampler_textures(compiled: CompiledProgram, uniforms: Mapping[str, object])
         info = compiled.uniforms.get(name)
         if info is not None and is_sampler(info.glsl_type):
             if not isinstance(value, str | os.PathLike):
+                if not gl_draw.is_texture(value):  # a number would leave the sampler unbound
+                    raise gl_draw.sampler_value_error(name, value, info.glsl_type, place)
                 textures[name] = value  # an already-made texture (Python API)
                 continue
-            path = coerce_uniform(name, value, info.glsl_type, info.array_length)
+            path = coerce_uniform(name, value, info.glsl_type, info.array_length, place=place)
             # a samplerCube gets a cube map, a sampler3D a volume, from the same file path
             textures[name] = texture_for_sampler(str(path), info.glsl_type, place=name)
     return textures
@@ -372,7 +384,7 @@ class Renderer:
         GIF, MP4) it gives the same pixels and reads back several times faster."""
         self.spec = spec
         self.compiled = build_program(spec.request)
-        self.textures = _sampler_textures(self.compiled, spec.uniforms)
+        self.textures = _sampler_textures(self.compiled, spec.uniforms, spec.place)
         self.target = lease_target(spec.size, (("color", color_format),), True, "screen")
         self._lease = weakref.finalize(self, return_target, self.target)
         self._samples: int | None = None  # fragments that passed in the last frame

@@ -52,6 +52,17 @@ def _draw_from_args(args: argparse.Namespace):  # noqa: ANN202
             hint="give --fragment (and --vertex, --geometry) or a project folder",
         )
     check_primitive(args.primitive, place="--primitive")
+    if args.point_size != 1.0:  # 1 is the GL minimum: every driver draws it
+        from shaderworks.gl.context import point_size_range
+
+        low, high = point_size_range()
+        if not low <= args.point_size <= high:
+            raise InputError(
+                f"--point-size {args.point_size:g} is outside the driver's point sizes "
+                f"{low:g}..{high:g} (GL_POINT_SIZE_RANGE): it would draw nothing",
+                hint=f"use {low:g} to {high:g}, or draw larger points as quads (a geometry "
+                "shader that emits a triangle strip)",
+            )
     spec = api.make_draw(
         args.vertex,
         args.fragment,
@@ -63,6 +74,7 @@ def _draw_from_args(args: argparse.Namespace):  # noqa: ANN202
         defines=parse_defines(args.defines),
         primitive=args.primitive,
         camera=args.camera,
+        camera_place="--camera",
         time=args.time,
         clear=_clear(args.clear),
         cull=args.cull,
@@ -105,15 +117,59 @@ _DRAW_OPTIONS = {
 }
 
 
-def _refuse_draw_options_with_project(args: argparse.Namespace) -> None:
-    given = [name for name, default in _DRAW_OPTIONS.items() if getattr(args, name) != default]
+def _refuse_draw_options_with_project(args: argparse.Namespace, command: str = "render") -> None:
+    given = [
+        name for name, default in _DRAW_OPTIONS.items() if getattr(args, name, default) != default
+    ]
+    if command == "check" and args.defines:
+        given.append("D")
     if given:
-        flags = ", ".join("--" + name.replace("_", "-") for name in given)
+        flags = ", ".join(("-" if name == "D" else "--") + name.replace("_", "-") for name in given)
+        takes = (
+            "render takes --size, --set, -D, --camera, --frames, --fps and --turntable"
+            if command == "render"
+            else "check takes the project alone"
+        )
         raise InputError(
             f"{flags} {'does' if len(given) == 1 else 'do'} not apply to a project",
-            hint="set them in the project's shaderworks.toml (per pass); with a project, "
-            "render takes --size, --set, -D, --camera, --frames, --fps and --turntable",
+            hint=f"set them in the project's shaderworks.toml (per pass); with a project, {takes}",
         )
+
+
+def _refuse_output_over_inputs(output: Path, args: argparse.Namespace) -> None:
+    """Refuse an output that is one of the render's own inputs (a shader file, the mesh, a
+    texture given with --set, the project file): writing it would destroy that input."""
+    import os
+
+    inputs: list[tuple[str, str]] = [
+        (flag, value)
+        for flag, value in (
+            ("--vertex", args.vertex),
+            ("--geometry", args.geometry),
+            ("--fragment", args.fragment),
+            ("--shader", args.shader),
+            ("--mesh", args.mesh),
+        )
+        if value
+    ]
+    inputs += [(f"--set {name}", value) for name, value in parse_sets(args.sets).items()]
+    if args.project:
+        project = Path(args.project)
+        inputs.append(
+            ("the project", str(project / "shaderworks.toml" if project.is_dir() else project))
+        )
+    if not output.is_file():
+        return
+    for flag, value in inputs:
+        try:
+            same = Path(value).is_file() and os.path.samefile(value, output)
+        except (OSError, ValueError):  # GLSL text, a built-in mesh name, a number
+            same = False
+        if same:
+            raise InputError(
+                f"-o {output} is the input given by {flag}: rendering would overwrite it",
+                hint="write the output to another file",
+            )
 
 
 def cmd_render(args: argparse.Namespace) -> int:
@@ -124,6 +180,7 @@ def cmd_render(args: argparse.Namespace) -> int:
     output = check_output_path(args.output)
     kind = output_kind(output)
     eight_bit = eight_bit_output(output)
+    _refuse_output_over_inputs(output, args)
     if args.project:
         from shaderworks.project.runner import ProjectRunner
 
@@ -135,6 +192,8 @@ def cmd_render(args: argparse.Namespace) -> int:
             defines=parse_defines(args.defines),
             camera=args.camera,
             turntable=args.turntable or None,
+            uniforms_place="--set",
+            camera_place="--camera",
         )
         frames = args.frames or (runner.frames if kind != "image" else 1)
         fps = args.fps or runner.fps
@@ -183,6 +242,7 @@ def cmd_check(args: argparse.Namespace) -> int:
     if args.project:
         from shaderworks.project.runner import ProjectRunner
 
+        _refuse_draw_options_with_project(args, command="check")
         runner = ProjectRunner.open(args.project)
         for name in runner.compile_all():
             print(f"ok: pass {name}")
@@ -259,6 +319,19 @@ def cmd_convert_legacy(args: argparse.Namespace) -> int:
     source = load_source(args.file, label="shader")
     # argparse limits --stage to vocabulary.STAGES
     stage: StageName = args.stage or _guess_stage(Path(args.file), source.text)
+    geometry_only = {
+        "--primitive": args.primitive,
+        "--output-primitive": args.output_primitive,
+        "--max-vertices": args.max_vertices,
+    }
+    given = [flag for flag, value in geometry_only.items() if value is not None]
+    if given and stage != "geometry":
+        raise InputError(
+            f"{', '.join(given)}: {args.file} is a {stage} shader; "
+            f"{'this option shapes' if len(given) == 1 else 'these options shape'} "
+            "geometry shaders only",
+            hint="drop it, or give --stage geometry if the file is a geometry shader",
+        )
     pre = preprocess(source, project_root=source.folder)
     converted = legacy.convert_program(
         {stage: pre.text},
@@ -286,6 +359,16 @@ def cmd_noise(args: argparse.Namespace) -> int:
         raise InputError(f"-o {output}: noise is written as .png, .exr or .npy")
     kind = args.kind
     _refuse_foreign_noise_options(args)
+    if suffix != ".npy" and args.k == "all":
+        raise InputError(
+            f"--k all with -o {output}: an image shows one distance, not F1..F4",
+            hint="write .npy for all four (an HxWx4 array), or pick one with --k 1..4",
+        )
+    if suffix != ".npy" and args.depth:
+        raise InputError(
+            f"--depth {args.depth} with -o {output}: an image holds one 2D slice, not a 3D grid",
+            hint="write .npy for the whole grid, or drop --depth for a 2D image",
+        )
     options: dict[str, object] = {"seed": args.seed}
     if kind in ("value", "perlin", "simplex") and (args.octaves or 1) > 1:
         options["kind"] = kind
@@ -317,10 +400,6 @@ def cmd_noise(args: argparse.Namespace) -> int:
         with atomic_path(output) as tmp, open(tmp, "wb") as handle:
             np.save(handle, values, allow_pickle=False)
     else:
-        if values.ndim == 3 and values.shape[-1] != 4:
-            values = values[0]  # a 3D grid: show its first slice
-        if values.ndim == 3:
-            values = values[..., 0]  # Worley k="all": show F1
         shown = (values + 1.0) * 0.5 if suffix == ".png" and kind in SIGNED_KINDS else values
         rgba = np.dstack([shown, shown, shown, np.ones_like(shown)])
         write_image(output, rgba)
@@ -500,7 +579,14 @@ def cmd_gallery(args: argparse.Namespace) -> int:
     from shaderworks.gallery import write_gallery
 
     root = Path(args.examples) if args.examples else None  # None: the shipped examples
-    only = [name for part in args.only for name in part.split(",") if name] if args.only else None
+    only = None
+    if args.only is not None:
+        only = [name.strip() for part in args.only for name in part.split(",")]
+        if not all(only):  # `--only ''` or `--only a,,b`: never "all of them"
+            raise InputError(
+                f"--only {','.join(args.only)!r}: an empty example id",
+                hint="give example ids separated by commas, e.g. --only brick-3,wood",
+            )
     from shaderworks.io.writers import check_output_path
 
     index = write_gallery(check_output_path(args.output), examples=root, only=only)

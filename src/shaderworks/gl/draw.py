@@ -194,11 +194,18 @@ def _attribute_source(name: str, attribute: moderngl.Attribute) -> str:
     )
 
 
-def check_geometry_input(compiled: CompiledProgram, primitive: str) -> None:
+def check_geometry_input(
+    compiled: CompiledProgram,
+    primitive: str,
+    *,
+    place: str = "primitive",
+    option: str = "--primitive on the command line",
+) -> None:
     """Refuse a draw whose primitive is not what the geometry shader takes as input.
 
     OpenGL answers ``layout(triangles) in;`` drawn as points with GL_INVALID_OPERATION and
     draws nothing; read the linked program's input layout and say so before the draw.
+    ``place`` and ``option`` say where the primitive was chosen (a project's pass key).
     """
     gs_input = compiled.program.geometry_input if "geometry" in compiled.stages else None
     if gs_input is None or primitive not in PRIMITIVE_CLASS:
@@ -213,8 +220,8 @@ def check_geometry_input(compiled: CompiledProgram, primitive: str) -> None:
     raise InputError(
         f"{shader} takes {takes} (layout({takes}) in;) but the draw sends it {gives} "
         f"(primitive {primitive}): OpenGL would draw nothing",
-        place="primitive",
-        hint=f"draw with primitive {' or '.join(fitting)} (--primitive on the command line), "
+        place=place,
+        hint=f"draw with primitive {' or '.join(fitting)} ({option}), "
         f"or declare layout({gives}) in; in the geometry shader",
     )
 
@@ -377,6 +384,32 @@ def fit_builtin(name: str, value: object, fed_type: str, declared_type: str) -> 
     return converted[0] if count == 1 else tuple(converted)
 
 
+_TEXTURE_TYPES = (
+    moderngl.Texture,
+    moderngl.TextureArray,
+    moderngl.TextureCube,
+    moderngl.Texture3D,
+)
+
+
+def is_texture(value: object) -> bool:
+    """True for a moderngl texture that a sampler uniform can be bound to."""
+    return isinstance(value, _TEXTURE_TYPES)
+
+
+def sampler_value_error(
+    name: str, value: object, glsl_type: str, place: str | None
+) -> UniformError:
+    """The error for a sampler given a value that is neither a file path nor a texture."""
+    return UniformError(
+        f"{name} is a {glsl_type}: a sampler takes an image file path or a texture, "
+        f"got {type(value).__name__} {value!r}"[:300],
+        place=place,
+        hint=f'give {name} a file, e.g. {name} = "texture.png" (a sampler\'s texture unit '
+        "is chosen by shaderworks)",
+    )
+
+
 def apply_uniforms(
     compiled: CompiledProgram,
     matrices: FrameMatrices | None,
@@ -439,6 +472,9 @@ def apply_uniforms(
             continue
         texture = textures.get(name)
         if texture is not None:
+            if not is_texture(texture):  # a number would fail deep in moderngl
+                where = places.get(name, place) if places else place
+                raise sampler_value_error(name, texture, info.glsl_type, where)
             texture.use(location=unit)
             info.member.value = unit
             unit += 1

@@ -25,14 +25,14 @@ from __future__ import annotations
 
 import functools
 import os
+import re
 from collections.abc import Mapping
 from dataclasses import replace
-from pathlib import Path
 from typing import Any
 
 import numpy as np
 
-from shaderworks.errors import InputError, ProjectError, UniformError, did_you_mean
+from shaderworks.errors import GLSLError, InputError, ProjectError, UniformError, did_you_mean
 from shaderworks.gl import draw as gl_draw
 from shaderworks.gl.feedback import Capture, run_capture
 from shaderworks.gl.gltypes import is_sampler
@@ -115,11 +115,27 @@ class ProjectRunner:
         defines: Mapping[str, object] | None = None,
         camera: Camera | str | None = None,
         turntable: bool | None = None,
+        uniforms_place: str = "uniforms",
+        camera_place: str = "camera",
     ) -> None:
+        """``uniforms_place`` and ``camera_place`` name those options in messages: the API
+        keywords by default, the CLI passes its flags (``--set``, ``--camera``)."""
         self.project = project
+        if uniforms is not None and not isinstance(uniforms, Mapping):
+            raise UniformError(
+                f"expected a mapping of uniform names to values, got {type(uniforms).__name__}",
+                place=uniforms_place,
+                hint="uniforms={'Name': value}",
+            )
+        if turntable is not None and not isinstance(turntable, bool):
+            raise InputError(
+                f"turntable: expected True, False or None, got {turntable!r}",
+                hint="turntable=True orbits the camera once over the animation",
+            )
+        self.uniforms_place = uniforms_place
         self.extra_uniforms = dict(uniforms or {})
         self.extra_defines = {k: str(v) for k, v in (defines or {}).items()}
-        self.camera_override = parse_camera(camera) if isinstance(camera, str) else camera
+        self.camera_override = _camera_option(camera, camera_place)
         self.turntable = turntable
         # frames of the animation being rendered (the CLI's --frames); None: the project's
         self.animation_frames: int | None = None
@@ -139,16 +155,27 @@ class ProjectRunner:
         defines: Mapping[str, object] | None = None,
         camera: Camera | str | None = None,
         turntable: bool | None = None,
+        uniforms_place: str = "uniforms",
+        camera_place: str = "camera",
     ) -> ProjectRunner:
         """Load and validate ``path`` (a folder or its shaderworks.toml).
 
         ``size`` renders at another output size; ``uniforms`` and ``defines`` override the
-        project's; ``camera`` and ``turntable`` replace its camera.
+        project's; ``camera`` and ``turntable`` replace its camera. ``uniforms_place`` and
+        ``camera_place`` name the options in messages (the CLI passes its flags).
         """
-        project = load_project(Path(path))
+        project = load_project(path)
         if size is not None:
             project = resize_project(project, check_size(size))
-        return cls(project, uniforms=uniforms, defines=defines, camera=camera, turntable=turntable)
+        return cls(
+            project,
+            uniforms=uniforms,
+            defines=defines,
+            camera=camera,
+            turntable=turntable,
+            uniforms_place=uniforms_place,
+            camera_place=camera_place,
+        )
 
     @property
     def frames(self) -> int:
@@ -177,9 +204,41 @@ class ProjectRunner:
                 max_vertices=render_pass.geometry_vertices_out,
                 need_fragment=not render_pass.capture,
             )
-            compiled = build_program(request)
+            try:
+                compiled = build_program(request)
+            except GLSLError as exc:
+                raise self._capture_placed(exc, render_pass) from None
+            self._check_inputs(render_pass, compiled)
             self._programs[render_pass.name] = compiled
         return compiled
+
+    def _capture_placed(self, exc: GLSLError, render_pass: Pass) -> GLSLError:
+        """A link error about a captured varying, placed at the pass's ``capture`` key."""
+        text = exc.message.lower()
+        named = [n for n in render_pass.capture if re.search(rf"\b{re.escape(n.lower())}\b", text)]
+        if not named or "varying" not in text or exc.place is not None:
+            return exc
+        exc.place = f"{self.project.file}: {render_pass.key}.capture"
+        exc.hint = exc.hint or (
+            "capture names outputs (out variables) of the last vertex or geometry stage, or "
+            "gl_Position"
+        )
+        return exc
+
+    def _check_inputs(self, render_pass: Pass, compiled: CompiledProgram) -> None:
+        """A pass's ``inputs`` must name samplers its shaders declare (else it reads black)."""
+        samplers = [n for n, d in compiled.declared.items() if is_sampler(d.glsl_type)]
+        for name in render_pass.inputs:
+            if name.split("[")[0] in compiled.declared:
+                continue
+            hint = did_you_mean(name, samplers) or (
+                "the pass's samplers: " + (", ".join(sorted(samplers)) or "none")
+            )
+            raise ProjectError(
+                f"the pass's shaders declare no sampler named {name!r}",
+                place=f"{self.project.file}: {render_pass.key}.inputs.{name}",
+                hint=hint,
+            )
 
     def compile_all(self) -> list[str]:
         """Compile every pass and check the project's uniforms against the shaders."""
@@ -288,13 +347,17 @@ class ProjectRunner:
         """
         bound: dict[str, object] = {}
         for name, value in values.items():
-            if not isinstance(value, str | os.PathLike):
-                continue
             info = compiled.uniforms.get(compiled.renamed.get(name, name))
             if info is None or not is_sampler(info.glsl_type):
                 continue
             place = places.get(name, f"{self.project.file}: {render_pass.key}")
-            from_cli = place == "--set"
+            if not isinstance(value, str | os.PathLike):
+                # a number for a sampler would leave it unbound: black, silently
+                if name in self.extra_uniforms and gl_draw.is_texture(value):
+                    bound[name] = value  # a texture made by the Python caller
+                    continue
+                raise gl_draw.sampler_value_error(name, value, info.glsl_type, place)
+            from_cli = name in self.extra_uniforms  # the caller's, not the project file's
             if name in render_pass.inputs and not from_cli:
                 continue
             path = coerce_uniform(
@@ -371,7 +434,9 @@ class ProjectRunner:
             for name, value in table.items():
                 if name.split("[")[0].split(".")[0] in compiled.declared:
                     values[name] = value
-                    places[name] = "--set" if source == "--set" else f"{file}: uniforms.{name}"
+                    places[name] = (
+                        self.uniforms_place if source == "--set" else f"{file}: uniforms.{name}"
+                    )
         for name, value in render_pass.uniforms.items():
             if name not in self.extra_uniforms:  # the command line wins
                 values[name] = value
@@ -389,7 +454,7 @@ class ProjectRunner:
         for table, where in (  # later tables win
             (self.project.uniforms, "uniforms"),
             (render_pass.uniforms, f"{render_pass.key}.uniforms"),
-            (self.extra_uniforms, "--set"),
+            (self.extra_uniforms, self.uniforms_place),
         ):
             for name in CUBE_SETTINGS:
                 if name in table:
@@ -411,7 +476,7 @@ class ProjectRunner:
             if values.shape != (count,) or not np.isfinite(values).all():
                 raise ProjectError(
                     f"{name} must be {count} finite number{'s' if count > 1 else ''}, got {raw!r}",
-                    place=f"{file}: {where}.{name}" if where != "--set" else "--set",
+                    place=where if where == self.uniforms_place else f"{file}: {where}.{name}",
                     hint=f"{name} = {list(default) if count > 1 else default[0]}",
                 )
             return tuple(float(v) for v in values)
@@ -468,6 +533,12 @@ class ProjectRunner:
                 pass_state = self._cube_pass(render_pass, compiled, pass_state, uniforms, places)
             matrices = FrameMatrices(pass_state)
             place = f"{self.project.file}: {render_pass.key}"
+            gl_draw.check_geometry_input(
+                compiled,
+                render_pass.primitive,
+                place=f"{place}.primitive",
+                option="the pass's primitive key",
+            )
             if render_pass.capture:
                 self.captures[render_pass.name] = run_capture(
                     compiled,
@@ -549,6 +620,21 @@ def resize_project(project: Project, size: tuple[int, int]) -> Project:
     return replace(project, size=new_size, targets=targets)
 
 
+def _camera_option(value: object, place: str) -> Camera | None:
+    if value is None or isinstance(value, Camera):
+        return value
+    if isinstance(value, str):
+        return parse_camera(value, place=place)
+    raise InputError(
+        f"expected a Camera or a camera string, got {type(value).__name__} {value!r}",
+        place=place,
+        hint="camera='eye=0,0,3;target=0,0,0;fov=45' or sw.Camera(eye=(0, 0, 3))",
+    )
+
+
+RENDER_PROJECT_OPTIONS = ("frame", "size", "uniforms", "defines", "camera", "turntable")
+
+
 def render_project(
     path: str | os.PathLike[str],
     *,
@@ -558,11 +644,18 @@ def render_project(
     defines: Mapping[str, object] | None = None,
     camera: Camera | str | None = None,
     turntable: bool | None = None,
+    **unknown: object,
 ) -> Image:
     """Render one frame of a project folder and return its output image (float32 H x W x 4).
 
-    The options are :meth:`ProjectRunner.open`'s.
+    ``frame`` is a whole number >= 0; the other options are :meth:`ProjectRunner.open`'s.
+    An unknown option is an :class:`~shaderworks.api.OptionError` (a TypeError too, with a
+    did-you-mean), as :func:`shaderworks.render` gives.
     """
+    from shaderworks.api import _known_options, _whole
+
+    _known_options(unknown, RENDER_PROJECT_OPTIONS)
+    frame = _whole(frame, "frame", minimum=0)
     runner = ProjectRunner.open(
         path, size=size, uniforms=uniforms, defines=defines, camera=camera, turntable=turntable
     )

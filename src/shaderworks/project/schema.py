@@ -465,6 +465,11 @@ def load_project(path: str | Path) -> Project:
         InputError: the folder or file does not exist or cannot be read.
         ProjectError: the file is not a project, not valid TOML or does not match the schema.
     """
+    if not isinstance(path, str | os.PathLike):
+        raise InputError(
+            f"a project is a folder or its {PROJECT_FILE}, got {type(path).__name__} {path!r}",
+            hint="pass a path, e.g. render_project('examples/brick-2')",
+        )
     path = Path(path)
     file = path / PROJECT_FILE if path.is_dir() else path
     try:

@@ -97,6 +97,12 @@ class Mesh:
         if not np.isfinite(self.positions).all():
             raise MeshError("positions contain NaN or infinity", place=place)
         indices = np.asarray(self.indices)
+        if indices.size and not np.issubdtype(indices.dtype, np.number):
+            raise MeshError(
+                f"indices are not numbers (got {indices.dtype} values)",
+                hint="indices are triangles: integers of shape (M, 3)",
+                place=place,
+            )
         if indices.size % 3:
             raise MeshError(
                 f"indices hold {indices.size} values, not a multiple of 3",
@@ -108,7 +114,14 @@ class Mesh:
         if fractional and not (np.isfinite(indices).all() and (indices == indices.round()).all()):
             raise MeshError("indices must be whole numbers", place=place)
         indices = indices.reshape(-1, 3).astype(np.int64)
-        if indices.size and (indices.min() < 0 or indices.max() >= n):
+        if indices.size and indices.min() < 0:
+            # NumPy would wrap a negative index round to the end; a mesh index never does
+            raise MeshError(
+                f"indices hold a negative index ({int(indices.min())})",
+                hint="indices count vertices from 0",
+                place=place,
+            )
+        if indices.size and indices.max() >= n:
             raise MeshError(
                 f"indices reach {int(indices.max())} but there are only {n} vertices",
                 place=place,
@@ -171,7 +184,8 @@ class Mesh:
         name: str = "mesh",
     ) -> Mesh:
         """Build a mesh from positions and triangles; smooth normals and zero UVs by default."""
-        positions = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
+        # checked here, not reshaped: (N, 2) points must not turn silently into 3-D ones
+        positions = _vertex_array(positions, 3, "positions", f"mesh {name!r}")
         if normals is None:
             normals = np.zeros_like(positions)  # __post_init__ repairs zeros: smooth normals
         if uvs is None:
