@@ -61,6 +61,10 @@ def find_examples(root: Path, only: Sequence[str] | None = None) -> list[Path]:
     folders = sorted(
         (p.parent for p in root.glob("*/shaderworks.toml")), key=lambda p: _natural_key(p.name)
     )
+    if only is not None and not [name for name in only if name.strip()]:
+        raise InputError(
+            "--only names no example", hint="give example ids, e.g. --only brick-3,wood"
+        )
     if only:
         known = {p.name: p for p in folders}
         missing = [name for name in only if name not in known]

@@ -6,12 +6,15 @@ User errors print one clear message and exit with status 2; ``--debug`` shows th
 from __future__ import annotations
 
 import argparse
+import contextlib
 import faulthandler
 import math
 import re
+import signal
 import sys
+import threading
 import warnings
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
 from typing import Any, NoReturn
 
 from shaderworks import vocabulary
@@ -22,6 +25,7 @@ EXIT_USER_ERROR = 2
 MAX_OCTAVES = 16  # shaderworks.noise.fractal.MAX_OCTAVES
 WORLEY_METRICS = ("euclidean", "manhattan", "chebyshev")  # noise.worley_noise.METRICS
 REPORT_MIN_SIZE, REPORT_MAX_SIZE = 32, 4096  # noise.report.MIN_SIZE; memory above
+MAX_FPS = 1000.0  # the project file's fps limit (project/fileformat.py)
 SPECTRAL_MAX_T = 12  # shaderworks.rng.spectral.MAX_T (measured: see there)
 
 
@@ -110,13 +114,16 @@ def _integer(flag: str, text: str, accepted: str) -> int:
         ) from None
 
 
-def positive_float(flag: str):  # noqa: ANN201
-    """An argparse type: a finite number above 0, named after its flag in errors."""
+def positive_float(flag: str, maximum: float | None = None, why: str = ""):  # noqa: ANN201
+    """An argparse type: a finite number above 0 (and at most ``maximum``), named after its
+    flag in errors; ``why`` says where the maximum comes from."""
 
     def parse(text: str) -> float:
         value = finite_float(flag)(text)
         if not value > 0:
             raise InputError(f"{flag} must be above 0, got {text}")
+        if maximum is not None and value > maximum:
+            raise InputError(f"{flag} must be at most {maximum:g}, got {text}", hint=why or None)
         return value
 
     return parse
@@ -255,6 +262,11 @@ def parse_defines(items: Sequence[str]) -> dict[str, str]:
             )
         if "\n" in value or "\r" in value:
             raise InputError(f"-D {item!r}: a macro value must be one line")
+        if name in defines and defines[name] != value:
+            raise InputError(
+                f"-D {name} given twice ({defines[name]!r} and {value!r})",
+                hint="define each macro once",
+            )
         defines[name] = value
     return defines
 
@@ -372,7 +384,9 @@ def _add_render_options(parser: argparse.ArgumentParser) -> None:
     )
     parser.add_argument(
         "--fps",
-        type=positive_float("--fps"),
+        type=positive_float(
+            "--fps", MAX_FPS, "the project file's limit (fps in (0, 1000]); a GIF plays at most 50"
+        ),
         default=None,
         help="frames per second (default: the project's, or 30)",
     )
@@ -626,7 +640,7 @@ def main(argv: Sequence[str] | None = None) -> int:
             return 0
         from shaderworks.cli import commands
 
-        with warnings.catch_warnings():
+        with warnings.catch_warnings(), _terminate_as_interrupt():
             warnings.simplefilter("always")
             warnings.showwarning = _show_warning
             return int(getattr(commands, "cmd_" + args.command.replace("-", "_"))(args) or 0)
@@ -635,12 +649,38 @@ def main(argv: Sequence[str] | None = None) -> int:
             raise
         _print_error(exc)
         return EXIT_USER_ERROR
+    except Terminated:
+        print("terminated (SIGTERM): the output was not written", file=sys.stderr)
+        return 128 + signal.SIGTERM
     except KeyboardInterrupt:
         print("interrupted", file=sys.stderr)
         return 130
     except BrokenPipeError:  # `shaderworks doctor | head`: the reader left, nothing is wrong
         sys.stderr.close()
         return 0
+
+
+class Terminated(KeyboardInterrupt):
+    """SIGTERM arrived: unwinds like Ctrl-C, so every atomic write removes its temp."""
+
+
+@contextlib.contextmanager
+def _terminate_as_interrupt() -> Iterator[None]:
+    """Treat SIGTERM (``kill PID``, a job scheduler, a closing terminal session) like Ctrl-C
+    while a command runs: Python's default would end the process at once and leave the
+    hidden temp of a half-written output behind (until the next run cleans it)."""
+    if threading.current_thread() is not threading.main_thread():
+        yield  # signal handlers can be set only in the main thread
+        return
+
+    def handler(signum: int, frame: object) -> None:
+        raise Terminated
+
+    previous = signal.signal(signal.SIGTERM, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
 
 
 _NEGATIVE_VALUE = re.compile(r"-(\d|\.\d|inf|nan)", re.IGNORECASE)

@@ -125,3 +125,15 @@ def max_geometry_output_components() -> int:
                 value = 0
         _MAX_GS_COMPONENTS = int(value) if value and int(value) > 0 else 1024
     return _MAX_GS_COMPONENTS
+
+
+def point_size_range() -> tuple[float, float]:
+    """The smallest and largest point size the driver draws (GL_POINT_SIZE_RANGE, or
+    GL_ALIASED_POINT_SIZE_RANGE where ``ctx.info`` names only that); a larger size draws
+    nothing at all on some drivers, so callers refuse it."""
+    info = get_context().info
+    for name in ("GL_POINT_SIZE_RANGE", "GL_ALIASED_POINT_SIZE_RANGE"):
+        value = info.get(name)
+        if isinstance(value, (tuple, list)) and len(value) == 2:
+            return (float(value[0]), float(value[1]))
+    return (1.0, 1.0)  # the GL minimum every driver supports

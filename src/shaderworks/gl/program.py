@@ -318,6 +318,22 @@ def prepare_stages(
         raise _remap_place(exc, tokens, pre, given) from None
     if "geometry" in converted and not converted["geometry"].converted:
         _check_geometry_layout(converted["geometry"].text, pre["geometry"], given["geometry"])
+        ignored = [
+            name
+            for name, value in (
+                ("output_primitive", request.output_primitive),
+                ("max_vertices", request.max_vertices),
+            )
+            if value is not None
+        ]
+        if ignored:  # a modern shader's own layout(..) out; decides: say so, not ignore it
+            raise GLSLError(
+                f"{' and '.join(ignored)} (--{' and --'.join(n.replace('_', '-') for n in ignored)}"
+                f") shape legacy geometry shaders only: this geometry shader declares its "
+                "own layout(...) out;",
+                place=given["geometry"].name,
+                hint="drop the option, or change the layout in the shader",
+            )
     stages: dict[Stage, StageSource] = {}
     for stage, conv in converted.items():
         renamed.update(conv.renamed)

@@ -49,6 +49,7 @@ import shutil
 import socket
 import threading
 import time
+import warnings
 import zlib
 from collections.abc import Iterator
 from pathlib import Path
@@ -304,6 +305,8 @@ class FrameWriter:
                 place=str(self.path),
                 hint="write a .gif or .mp4, a folder, or a pattern like out/frame_%04d.png",
             )
+        if self.path.suffix.lower() == ".gif" and self.kind == "video":
+            _check_gif_fps(float(fps))
         self.fps = float(fps)
         self.count = count
         self.frames_written = 0
@@ -481,7 +484,7 @@ class FrameWriter:
         elif suffix == ".gif":
             if self._gif is None:
                 self._tmp = _temp_sibling(self.path)
-                self._gif = _GifStream(self._tmp, duration=max(10, round(1000.0 / self.fps)))
+                self._gif = _GifStream(self._tmp, duration=int(round(1000.0 / self.fps, -1)))
             self._gif.append(_to_uint8(data)[:, :, :3])
         else:
             self._append_mp4(data)
@@ -490,6 +493,15 @@ class FrameWriter:
         rgb = _to_uint8(data)[:, :, :3]
         # yuv420p stores colour at half resolution, so both sizes must be even.
         pad_rows, pad_cols = rgb.shape[0] % 2, rgb.shape[1] % 2
+        if (pad_rows or pad_cols) and self._video is None:
+            warnings.warn(
+                f"{self.path}: {rgb.shape[1]}x{rgb.shape[0]} is stored as "
+                f"{rgb.shape[1] + pad_cols}x{rgb.shape[0] + pad_rows}: H.264 in yuv420p (the "
+                "colour format every player reads) needs an even width and height, so the "
+                "edge pixels are repeated once; render an even size to avoid it",
+                UserWarning,
+                stacklevel=2,
+            )
         if pad_rows or pad_cols:
             rgb = np.pad(rgb, ((0, pad_rows), (0, pad_cols), (0, 0)), mode="edge")
         if self._video is None:
@@ -585,6 +597,8 @@ class FrameWriter:
                 if not existed:
                     self._made_folder = folder  # removed again (if empty) if the render fails
             clean_stale_temps(folder)  # stages of renders killed outright
+            if self.count is not None:  # refuse before rendering, not after
+                self._refuse_foreign_frames(range(self.count))
             stage = folder / _temp_name()
             stage.mkdir()
         except OutputError as exc:
@@ -593,6 +607,7 @@ class FrameWriter:
 
     def _finish_sequence(self) -> Path:
         assert self._stage is not None
+        self._refuse_foreign_frames(range(self.frames_written))
         with reporting(self.path):
             for index in range(self.frames_written):
                 name = self._frame_name(index)
@@ -602,6 +617,29 @@ class FrameWriter:
             self._made_folder = None
             self._remove_frames_of_earlier_runs()
         return self._folder
+
+    def _refuse_foreign_frames(self, indices: range) -> None:
+        """Refuse to replace a frame file that the manifest does not say an earlier render
+        wrote (or that changed since): it is the user's own."""
+        earlier = _read_manifest(self._folder).get(self._prefix + self._field + self._tail)
+        for index in indices:
+            path = self._folder / self._frame_name(index)
+            try:
+                info = path.lstat()
+            except OSError:
+                continue
+            ours = (
+                earlier is not None
+                and index < earlier["frames"]
+                and path.is_file()
+                and info.st_mtime_ns <= earlier["written_ns"]
+            )
+            if not ours:
+                raise InputError(
+                    f"{path} exists and was not written by an earlier render (or was changed "
+                    "since): it would be replaced",
+                    hint="move or delete it, or render into another folder or pattern",
+                )
 
     def _remove_frames_of_earlier_runs(self) -> None:
         """Delete frames of this pattern numbered past the new end that an earlier render
@@ -621,6 +659,29 @@ class FrameWriter:
                     path.unlink()
         manifest[pattern] = {"frames": self.frames_written, "written_ns": time.time_ns()}
         _write_manifest(self._folder, manifest)
+
+
+# GIF stores each frame's delay in hundredths of a second, in 16 bits; browsers show a
+# delay under 2/100 s as 1/10 s, so a GIF plays at most 50 frames per second.
+GIF_MAX_FPS = 50.0
+GIF_MIN_FPS = 100.0 / 65535
+_GIF_MAX_DELAY_MS = 655350
+
+
+def _check_gif_fps(fps: float) -> None:
+    """Refuse a frame rate a GIF cannot store (or that browsers would not play as given)."""
+    if fps > GIF_MAX_FPS:
+        raise InputError(
+            f"fps {fps:g}: a GIF plays at most {GIF_MAX_FPS:g} frames per second",
+            hint="GIF delays count hundredths of a second and browsers slow delays under 2/100 s "
+            f"to 1/10 s: use {GIF_MAX_FPS:g} fps or less, or write an .mp4",
+        )
+    if fps < GIF_MIN_FPS:
+        raise InputError(
+            f"fps {fps:g}: a GIF frame lasts at most 655.35 s ({GIF_MIN_FPS:.4g} frames per "
+            "second)",
+            hint=f"use {GIF_MIN_FPS:.4g} fps or more, or write frames (a folder) instead",
+        )
 
 
 def _read_manifest(folder: Path) -> dict[str, dict[str, int]]:
@@ -726,7 +787,12 @@ class _GifStream:
         if not changed.any():  # the same picture: the pending frame lasts longer
             assert self._pending is not None
             image, offset, duration = self._pending
-            self._pending = (image, offset, duration + self.duration)
+            if duration + self.duration <= _GIF_MAX_DELAY_MS:
+                self._pending = (image, offset, duration + self.duration)
+                return
+            # past the 16-bit delay: go on with a one-pixel frame that changes nothing
+            self._flush()
+            self._pending = (frame.crop((0, 0, 1, 1)), (0, 0), self.duration)
             return
         self._flush()
         rows, cols = np.flatnonzero(changed.any(axis=1)), np.flatnonzero(changed.any(axis=0))
