@@ -14,6 +14,7 @@ on :meth:`GLWorker.close` it lets go, and the next thread to use shaderworks tak
 
 from __future__ import annotations
 
+import math
 import queue
 import threading
 import weakref
@@ -21,7 +22,7 @@ from collections.abc import Callable
 from concurrent.futures import Future
 from typing import Any, TypeVar
 
-from shaderworks.errors import GLWorkerError
+from shaderworks.errors import GLWorkerError, InputError
 from shaderworks.gl.session import session
 
 T = TypeVar("T")
@@ -151,7 +152,13 @@ class ProcessGLWorker:
     def call(
         self, function: Callable[..., T], /, *args: Any, timeout: float | None = None, **kwargs: Any
     ) -> T:
-        """Run ``function(*args, **kwargs)`` in the child and return its result."""
+        """Run ``function(*args, **kwargs)`` in the child and return its result.
+
+        ``timeout``: seconds (a finite number > 0) before the child is stopped; None waits.
+        """
+        from multiprocessing.reduction import ForkingPickler
+
+        timeout = _check_timeout(timeout)
         with self._lock:
             if self._closed:
                 raise GLWorkerError(
@@ -159,13 +166,28 @@ class ProcessGLWorker:
                 )
             if self._process is None or not self._process.is_alive():
                 self._start()
+            # Pickled here, sent below: a payload that cannot travel and a child that is gone
+            # are different faults with different fixes.
             try:
-                self._connection.send((function, args, kwargs))
+                message = ForkingPickler.dumps((function, args, kwargs))
             except Exception as exc:  # pickling: a lambda, an open file, a GL object...
                 raise GLWorkerError(
                     f"cannot send {getattr(function, '__name__', function)!r} to the GL worker "
                     f"process: {exc}",
                     hint="send module-level functions and plain data (arrays, paths, text)",
+                ) from None
+            try:
+                self._connection.send_bytes(message)
+            except OSError as exc:  # a broken pipe: the child died (or never started)
+                self._process.join(5)
+                code = self._process.exitcode
+                self._stop(kill=True)
+                raise GLWorkerError(
+                    f"the GL worker process {_exit_reason(code)} before it got "
+                    f"{_describe(function)} ({exc.strerror or exc}); the next call starts a new "
+                    "one",
+                    hint="the worker could not start or crashed at once: see its stderr (a "
+                    "missing OpenGL driver, an import error)",
                 ) from None
             if not self._connection.poll(timeout):
                 self._stop(kill=True)
@@ -229,6 +251,23 @@ class ProcessGLWorker:
             process.kill()
             process.join(5)
         connection.close()
+
+
+def _check_timeout(timeout: object) -> float | None:
+    """``timeout`` as seconds: None, or a finite number above 0."""
+    if timeout is None:
+        return None
+    if isinstance(timeout, bool) or not isinstance(timeout, int | float):
+        raise InputError(
+            f"timeout: expected seconds (a number) or None, got {timeout!r}",
+            hint="timeout=30",
+        )
+    if not math.isfinite(timeout) or timeout <= 0:
+        raise InputError(
+            f"timeout: {timeout!r} is not a finite number of seconds above 0",
+            hint="timeout=30, or timeout=None to wait as long as the work takes",
+        )
+    return float(timeout)
 
 
 def _describe(function: Callable[..., Any]) -> str:

@@ -13,7 +13,7 @@ import os
 import re
 from collections.abc import Callable
 
-from shaderworks.errors import GLSLError
+from shaderworks.errors import GLSLError, InputError
 from shaderworks.glsl.preprocessor import active_code
 
 MAX_SHADER_BYTES = 4 * 1024 * 1024
@@ -30,10 +30,24 @@ _SHORTEST_SUSPECT = 2 * MAX_EXPRESSION_OPERATORS
 
 
 def _limit(name: str, default: int) -> int:
-    try:
-        return max(1, int(os.environ.get(name, default)))
-    except ValueError:
+    """The whole number > 0 in environment variable ``name`` (unset or empty: ``default``).
+
+    A value that is not one is refused: silently using the default would hide the typo.
+    """
+    raw = os.environ.get(name, "").strip()
+    if not raw:
         return default
+    try:
+        value = int(raw.replace("_", ""))
+    except ValueError:
+        value = 0
+    if value < 1:
+        raise InputError(
+            f"{name}={raw!r} is not a whole number above 0",
+            place=name,
+            hint=f"e.g. {name}={default * 2} (the default is {default}), or unset it",
+        )
+    return value
 
 
 def check_compile_limits(

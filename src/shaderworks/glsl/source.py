@@ -312,6 +312,7 @@ class _Expander:
                 candidates.append(including.parent / target)
             candidates.append(self.project_root / target)
             candidates.append(self.library / target)
+        misnamed: tuple[Path, str] | None = None  # a candidate that exists but is no file
         for candidate in candidates:
             resolved = candidate.resolve()
             if not _within(resolved, [self.project_root, self.library]):
@@ -324,6 +325,18 @@ class _Expander:
                 return resolved
             # a file created here later would win: the result depends on its absence too
             self.absent.append(resolved)
+            try:
+                kind = not_regular(os.stat(resolved).st_mode)
+            except OSError:
+                kind = None
+            if kind is not None and misnamed is None:
+                misnamed = (resolved, kind)
+        if misnamed is not None:  # it exists: "cannot find" would send the user looking
+            raise GLSLError(
+                f'#include "{target}" names {misnamed[0]}, which is {misnamed[1]}, not a file',
+                place=place,
+                hint="include the GLSL files in it one by one, by name",
+            )
         looked = ", ".join(str(c) for c in candidates)
         raise GLSLError(
             f"cannot find included file {target!r}",

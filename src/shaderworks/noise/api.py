@@ -110,9 +110,28 @@ def _points(axes: Sequence[Any]) -> list[Any]:
     return coords
 
 
+def _check_options(kind: str, function: Any, options: dict[str, Any], public: str) -> None:
+    """Unknown keywords as :class:`~shaderworks.api.OptionError` naming ``public`` (the
+    function the caller called), not the internal one Python would name."""
+    import inspect
+
+    from shaderworks.api import OptionError
+
+    parameters = inspect.signature(function).parameters.values()
+    if any(p.kind is p.VAR_KEYWORD for p in parameters):
+        return
+    allowed = [p.name for p in parameters if p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD)]
+    allowed = [name for name in allowed if name not in ("x", "y", "z", "w")] + ["backend"]
+    for name in options:
+        if name not in allowed:
+            hint = did_you_mean(name, allowed) or "options: " + ", ".join(sorted(allowed))
+            raise OptionError(f"{public}(): unknown option {name!r} for {kind} noise", hint=hint)
+
+
 def _evaluate(kind: str, axes: Sequence[Any], backend: str, options: dict[str, Any]) -> Any:
     _check_backend(backend)
     module, function, fixed = _kind(kind)
+    _check_options(kind, function, options, kind)
     if "seed" in options:
         options["seed"] = check_seed(options["seed"])
     coords = _points(axes)
@@ -294,6 +313,7 @@ def grid(
     """
     _check_backend(backend)
     module, function, fixed = _kind(kind)
+    _check_options(kind, function, options, "grid")
     try:
         dims = tuple(int(s) for s in shape)
     except (TypeError, ValueError):
