@@ -455,7 +455,7 @@ def _not_a_project(path: Path, why: str) -> ProjectError:
     return ProjectError(f"is not a project file ({why})", place=str(path), hint=_PROJECT_HINT)
 
 
-def load_project(path: str | Path) -> Project:
+def load_project(path: str | os.PathLike[str]) -> Project:
     """Read and validate a project from its folder or its ``.toml`` file.
 
     A path that is not a project (a shader file, a picture, a folder without
