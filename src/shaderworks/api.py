@@ -16,7 +16,7 @@ from typing import TYPE_CHECKING, TypedDict
 import numpy as np
 
 from shaderworks.diagnose import coverage_warning
-from shaderworks.errors import InputError, did_you_mean
+from shaderworks.errors import InputError, OptionError, did_you_mean
 from shaderworks.gl import draw as gl_draw
 from shaderworks.gl.context import get_context
 from shaderworks.gl.feedback import Capture, run_capture
@@ -140,10 +140,6 @@ class DrawOptions(TypedDict, total=False):
 
 
 DRAW_OPTIONS: tuple[str, ...] = tuple(DrawOptions.__annotations__)
-
-
-class OptionError(InputError, TypeError):
-    """An unknown keyword option (a TypeError too, as Python raises for unknown keywords)."""
 
 
 def make_draw(

@@ -42,6 +42,10 @@ class InputError(ShaderworksError):
     """A missing or unreadable file, a malformed value, an impossible size."""
 
 
+class OptionError(InputError, TypeError):
+    """An unknown keyword option (a TypeError too, as Python raises for unknown keywords)."""
+
+
 class ProjectError(ShaderworksError):
     """A project file (shaderworks.toml) that does not match the schema."""
 

@@ -8,7 +8,7 @@ from typing import Any
 
 import numpy as np
 
-from shaderworks.errors import InputError, did_you_mean
+from shaderworks.errors import InputError, OptionError, did_you_mean
 
 BACKENDS = ("numpy", "gl")
 # kind -> (module, NumPy function name, extra options fixed for that kind)
@@ -111,11 +111,9 @@ def _points(axes: Sequence[Any]) -> list[Any]:
 
 
 def _check_options(kind: str, function: Any, options: dict[str, Any], public: str) -> None:
-    """Unknown keywords as :class:`~shaderworks.api.OptionError` naming ``public`` (the
+    """Unknown keywords as :class:`~shaderworks.errors.OptionError` naming ``public`` (the
     function the caller called), not the internal one Python would name."""
     import inspect
-
-    from shaderworks.api import OptionError
 
     parameters = inspect.signature(function).parameters.values()
     if any(p.kind is p.VAR_KEYWORD for p in parameters):

@@ -649,7 +649,7 @@ def render_project(
     """Render one frame of a project folder and return its output image (float32 H x W x 4).
 
     ``frame`` is a whole number >= 0; the other options are :meth:`ProjectRunner.open`'s.
-    An unknown option is an :class:`~shaderworks.api.OptionError` (a TypeError too, with a
+    An unknown option is an :class:`~shaderworks.errors.OptionError` (a TypeError too, with a
     did-you-mean), as :func:`shaderworks.render` gives.
     """
     from shaderworks.api import _known_options, _whole
