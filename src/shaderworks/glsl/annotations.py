@@ -143,9 +143,9 @@ def _check_control(control: UniformControl) -> None:
         raise GLSLError(
             f"@ui default={control.default}: {exc.message}", place=place, hint=exc.hint
         ) from None
-    atoms = value if isinstance(value, tuple) else (value,)
-    # a str is a sampler's path (no range to check); numbers and bools compare as floats
-    numbers = [float(v) for v in atoms if not isinstance(v, str)]
+    atoms: tuple[object, ...] = value if isinstance(value, tuple) else (value,)
+    # numbers and bools compare as floats; anything else (a sampler's path) has no range
+    numbers = [float(v) for v in atoms if isinstance(v, (int, float))]
     if len(numbers) == _components(glsl_type):
         for label, bound, outside in (("min", low, float.__lt__), ("max", high, float.__gt__)):
             if bound is None:

@@ -597,16 +597,18 @@ class FrameWriter:
                 if not existed:
                     self._made_folder = folder  # removed again (if empty) if the render fails
             clean_stale_temps(folder)  # stages of renders killed outright
-            if self.count is not None:  # refuse before rendering, not after
-                self._refuse_foreign_frames(range(self.count))
             stage = folder / _temp_name()
-            stage.mkdir()
+            stage.mkdir()  # first: a read-only or full disk is the news, if any
         except OutputError as exc:
             raise exc.at(self.path) from exc
+        except OSError as exc:
+            raise output_error(self.path, exc) from exc
         return stage
 
     def _finish_sequence(self) -> Path:
         assert self._stage is not None
+        # Checked here, once every frame is written: a full or read-only disk met while
+        # writing is the first news; the user's files are untouched either way.
         self._refuse_foreign_frames(range(self.frames_written))
         with reporting(self.path):
             for index in range(self.frames_written):
