@@ -381,3 +381,13 @@ def test_point_size_reaches_the_draw(tmp_path: Path, gl) -> None:
         assert main([*argv, "--size", "16x16", "-o", str(out)]) == 0
         covered.append(int((np.load(out)[..., 3] > 0).sum()))
     assert covered == [1, 25]
+
+
+@pytest.mark.parametrize("name", ["fbm", "turbulence", "ridged"])
+def test_fractal_sums_name_unknown_options(name: str) -> None:
+    from shaderworks import noise
+    from shaderworks.errors import OptionError
+
+    with pytest.raises(OptionError, match=rf"{name}\(\): unknown option 'fadee'.*'fade'"):
+        getattr(noise, name)(np.zeros(3), np.zeros(3), fadee="cubic")
+    assert getattr(noise, name)(np.zeros(3), np.zeros(3), fade="cubic").shape == (3,)

@@ -116,10 +116,20 @@ def _check_options(kind: str, function: Any, options: dict[str, Any], public: st
     import inspect
 
     parameters = inspect.signature(function).parameters.values()
-    if any(p.kind is p.VAR_KEYWORD for p in parameters):
-        return
     allowed = [p.name for p in parameters if p.kind in (p.KEYWORD_ONLY, p.POSITIONAL_OR_KEYWORD)]
     allowed = [name for name in allowed if name not in ("x", "y", "z", "w")] + ["backend"]
+    if any(p.kind is p.VAR_KEYWORD for p in parameters):
+        # a fractal sum passes the rest on to its base noise: check them against that one
+        base = options.get("kind")
+        if not isinstance(base, str):
+            return
+        try:
+            _, base_function, _ = _kind(base)
+        except InputError:
+            return  # an unknown kind is reported where the sum is built
+        rest = {k: v for k, v in options.items() if k not in allowed}
+        _check_options(base, base_function, rest, public)
+        return
     for name in options:
         if name not in allowed:
             hint = did_you_mean(name, allowed) or "options: " + ", ".join(sorted(allowed))
