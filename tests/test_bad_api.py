@@ -388,6 +388,6 @@ def test_fractal_sums_name_unknown_options(name: str) -> None:
     from shaderworks import noise
     from shaderworks.errors import OptionError
 
-    with pytest.raises(OptionError, match=rf"{name}\(\): unknown option 'fadee'.*'fade'"):
+    with pytest.raises(OptionError, match=rf"(?s){name}\(\): unknown option 'fadee'.*'fade'"):
         getattr(noise, name)(np.zeros(3), np.zeros(3), fadee="cubic")
     assert getattr(noise, name)(np.zeros(3), np.zeros(3), fade="cubic").shape == (3,)
