@@ -16,7 +16,13 @@ from typing import TYPE_CHECKING, TypedDict
 import numpy as np
 
 from shaderworks.diagnose import coverage_warning
-from shaderworks.errors import InputError, OptionError, did_you_mean
+from shaderworks.errors import (
+    InputError,
+    OptionError,  # noqa: F401  # re-exported: shaderworks.api.OptionError, as before
+    check_options,
+    check_whole,
+    did_you_mean,
+)
 from shaderworks.gl import draw as gl_draw
 from shaderworks.gl.context import get_context
 from shaderworks.gl.feedback import Capture, run_capture
@@ -193,7 +199,7 @@ def make_draw(
     lights = _lights(lights)
     clear = _clear_color(clear)
     time = _finite(time, "time")
-    frame = _whole(frame, "frame", minimum=0)
+    frame = check_whole(frame, "frame", minimum=0)
     point_size = _finite(point_size, "point_size", positive=True)
     cull = _choice(cull, "cull", CULL_MODES)
     blend = _choice(blend, "blend", BLEND_MODES)
@@ -322,28 +328,12 @@ def _finite(value: object, name: str, *, positive: bool = False) -> float:
     return number
 
 
-def _whole(value: object, name: str, *, minimum: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, int | np.integer):
-        raise InputError(f"{name}: expected a whole number, got {value!r}")
-    if int(value) < minimum:
-        raise InputError(f"{name}: {value} is below {minimum}")
-    return int(value)
-
-
 def _choice(value: object, name: str, accepted: Sequence[str]) -> str:
     text = str(value).strip().lower() if isinstance(value, str) else value
     if text not in accepted:
         hint = did_you_mean(str(value), list(accepted)) or "use one of " + ", ".join(accepted)
         raise InputError(f"{name}: unknown value {value!r}", hint=hint)
     return str(text)
-
-
-def _known_options(options: Mapping[str, object], allowed: Sequence[str]) -> None:
-    """Unknown keywords as a clear error (also a TypeError, as Python would raise)."""
-    for name in options:
-        if name not in allowed:
-            hint = did_you_mean(name, list(allowed)) or "options: " + ", ".join(sorted(allowed))
-            raise OptionError(f"unknown option {name!r}", hint=hint)
 
 
 def _sampler_textures(
@@ -461,7 +451,7 @@ def render(
     ``lights``, ``time``, ``frame``, ``clear``, ``depth_test``, ``cull``, ``blend``,
     ``output_primitive`` and ``max_vertices`` (legacy geometry shaders).
     """
-    _known_options(options, DRAW_OPTIONS)
+    check_options(options, DRAW_OPTIONS)
     spec = make_draw(vertex, fragment, geometry, **options)
     with Renderer(spec) as renderer:
         return renderer.frame()
@@ -480,7 +470,7 @@ def capture(
     Returns a dict of arrays (one row per captured vertex, in emission order; strips arrive
     as separate primitives) with ``.primitives``, the number of primitives written.
     """
-    _known_options(options, DRAW_OPTIONS)
+    check_options(options, DRAW_OPTIONS)
     if isinstance(varyings, str) or not isinstance(varyings, Sequence):
         raise InputError(
             f"varyings: expected a list of output names, got {varyings!r}",
@@ -488,7 +478,7 @@ def capture(
         )
     if not varyings:
         raise InputError("capture needs at least one varying name", hint="varyings=['gl_Position']")
-    instances = _whole(instances, "instances", minimum=1)
+    instances = check_whole(instances, "instances", minimum=1)
     options.setdefault("primitive", "points")
     spec = make_draw(vertex, None, geometry, varyings=varyings, need_fragment=False, **options)
     compiled = build_program(spec.request)
@@ -512,7 +502,7 @@ def check(
     **options: Unpack[DrawOptions],
 ) -> CompiledProgram:
     """Compile and link only; raises :class:`~shaderworks.errors.GLSLError` on failure."""
-    _known_options(options, DRAW_OPTIONS)
+    check_options(options, DRAW_OPTIONS)
     options.setdefault("mesh", "quad")
     spec = make_draw(vertex, fragment, geometry, **options)
     get_context()

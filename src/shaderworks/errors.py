@@ -7,6 +7,8 @@ without a traceback; Python callers can catch it.
 
 from __future__ import annotations
 
+from collections.abc import Mapping, Sequence
+
 
 class ShaderworksError(Exception):
     """An error caused by user input: it says where, what went wrong, and what to do."""
@@ -82,3 +84,28 @@ def did_you_mean(word: str, choices: list[str] | tuple[str, ...] | set[str]) -> 
     if not close:
         return None
     return "did you mean " + " or ".join(repr(c) for c in close) + "?"
+
+
+def check_options(options: Mapping[str, object], allowed: Sequence[str]) -> None:
+    """Unknown keywords as an :class:`OptionError` (also a TypeError, as Python would raise)."""
+    for name in options:
+        if name not in allowed:
+            hint = did_you_mean(name, list(allowed)) or "options: " + ", ".join(sorted(allowed))
+            raise OptionError(f"unknown option {name!r}", hint=hint)
+
+
+def check_whole(value: object, name: str, *, minimum: int) -> int:
+    """``value`` as an int of at least ``minimum``, or an :class:`InputError` naming ``name``."""
+    if isinstance(value, bool) or not isinstance(value, int) and not _is_numpy_integer(value):
+        raise InputError(f"{name}: expected a whole number, got {value!r}")
+    if int(value) < minimum:  # type: ignore[call-overload]  # an integer, checked above
+        raise InputError(f"{name}: {value} is below {minimum}")
+    return int(value)  # type: ignore[call-overload]
+
+
+def _is_numpy_integer(value: object) -> bool:
+    # NumPy is not imported here (errors are the lowest layer): ask only if it is loaded
+    import sys
+
+    numpy = sys.modules.get("numpy")
+    return numpy is not None and isinstance(value, numpy.integer)

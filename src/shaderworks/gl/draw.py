@@ -164,9 +164,7 @@ def _mesh_nbytes(mesh: Mesh) -> int:
 
 def _forget_mesh(key: int) -> None:
     # runs when the mesh dies (any thread): only drops references, the GL work is deferred
-    cache = session()
-    cache.meshes.pop(key)
-    cache.vertex_arrays.discard_where(lambda k: k[1] == key)
+    session().forget_mesh(key)
 
 
 def mesh_buffers(mesh: Mesh) -> MeshBuffers:
@@ -293,22 +291,16 @@ def _coerced(name: str, raw: object, glsl_type: str, length: int, place: str) ->
     return hit
 
 
-_Plan = list[tuple[str, UniformInfo, str]]
-# id(compiled) -> (the program, weakly, so a reused id is noticed; its plan)
-_PLANS: dict[int, tuple[weakref.ref[CompiledProgram], _Plan]] = {}
-
-
 def _builtin_plan(compiled: CompiledProgram) -> list[tuple[str, UniformInfo, str]]:
     """The built-in uniforms this program uses: (name, its uniform, the type we compute).
 
-    Worked out once per program. A built-in declared with a type that no value of ours fits
-    (``uniform bool Time``, ``uniform mat4 Mouse``, an array) is left out with a warning that
-    names it, instead of silently staying 0.
+    Worked out once per program and kept on it. A built-in declared with a type that no
+    value of ours fits (``uniform bool Time``, ``uniform mat4 Mouse``, an array) is left out
+    with a warning that names it, instead of silently staying 0.
     """
-    entry = _PLANS.get(id(compiled))
-    if entry is not None and entry[0]() is compiled:
-        return entry[1]
-    plan: _Plan = []
+    if compiled.builtin_plan is not None:
+        return compiled.builtin_plan
+    plan: list[tuple[str, UniformInfo, str]] = []
     for name, info in compiled.uniforms.items():
         if name not in BUILTIN_UNIFORMS:
             continue
@@ -324,9 +316,7 @@ def _builtin_plan(compiled: CompiledProgram) -> list[tuple[str, UniformInfo, str
             )
             continue
         plan.append((name, info, fed_type))
-    if len(_PLANS) > 1024:
-        _PLANS.clear()
-    _PLANS[id(compiled)] = (weakref.ref(compiled), plan)
+    compiled.builtin_plan = plan
     return plan
 
 

@@ -9,7 +9,6 @@ from __future__ import annotations
 import hashlib
 import os
 import re
-import time
 import types
 from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
@@ -19,6 +18,7 @@ from typing import Any, TypeVar
 import moderngl
 
 from shaderworks.errors import GLSLError
+from shaderworks.filekinds import recently_modified
 from shaderworks.gl.context import get_context
 from shaderworks.gl.gltypes import glsl_type_name
 from shaderworks.gl.session import session
@@ -98,6 +98,8 @@ class CompiledProgram:
     input_primitive: str | None = None
     renamed: dict[str, str] = field(default_factory=dict)  # user name -> name in the GLSL
     controls: dict[str, UniformControl] = field(default_factory=dict)  # from // @ui
+    # the built-in uniforms to feed, worked out on the first draw (gl/draw.py)
+    builtin_plan: list[tuple[str, UniformInfo, str]] | None = None
 
 
 @dataclass(frozen=True)
@@ -147,9 +149,8 @@ def split_multistage(source: ShaderSource) -> dict[Stage, ShaderSource]:
 
 # (file, st_mtime_ns, st_size, digest): a file a program read. The digest of the content is
 # kept only for files modified within the last seconds, whose timestamps may not yet tell
-# two quick edits apart (file systems stamp coarsely; git calls such entries "racy").
+# two quick edits apart (filekinds.recently_modified).
 Dependency = tuple[str, int, int, bytes | None]
-_RACY_NS = 3_000_000_000
 
 
 def _digest(path: str) -> bytes | None:
@@ -165,7 +166,7 @@ def _stat(path: str) -> Dependency:
         info = os.stat(path)
     except OSError:
         return (path, -1, -1, None)
-    racy = time.time_ns() - info.st_mtime_ns < _RACY_NS
+    racy = recently_modified(info.st_mtime_ns)
     return (path, info.st_mtime_ns, info.st_size, _digest(path) if racy else None)
 
 

@@ -303,14 +303,13 @@ class GLSession:
                 )
             self.collect()
             self._context.finish()
-            egl = _EGL()
-            display, context = egl.get_display(), egl.get_context()
-            if not display or not context or not egl.make_current(display, None, None, None):
+            handles = _current_egl_handles()
+            if handles is None or not _EGL().make_current(handles[0], None, None, None):
                 raise GLThreadError(
                     "the OpenGL context cannot be handed to another thread (EGL refused)",
                     hint="use shaderworks from a single thread with this driver",
                 )
-            self._egl_handles = (display, context)
+            self._egl_handles = handles
             self._owner, self._owner_name = None, ""
 
     def _adopt(self, ident: int) -> None:
@@ -401,6 +400,11 @@ class GLSession:
         # vertex arrays hold their program: let them go with it
         program_id = id(compiled.program)
         self.vertex_arrays.discard_where(lambda k: k[0] == program_id)
+
+    def forget_mesh(self, key: int) -> None:
+        """Drop the GPU copies of the mesh ``id`` ``key`` and its vertex arrays (it died)."""
+        self.meshes.pop(key)
+        self._mesh_evicted(key, None)
 
     def _mesh_evicted(self, key: int, buffers: Any) -> None:
         self.vertex_arrays.discard_where(lambda k: k[1] == key)

@@ -260,6 +260,12 @@ def _driver_size_limit() -> int:
     return min(candidates)
 
 
+def _texel_bytes(formats: Sequence[str], *, depth: bool) -> int:
+    """Bytes per texel of colour attachments of ``formats`` (plus a 32-bit depth)."""
+    colour = sum(COLOR_FORMATS[f].components * int(COLOR_FORMATS[f].dtype[1]) for f in formats)
+    return colour + (4 if depth else 0)
+
+
 def _available_memory() -> int | None:
     """MemAvailable from /proc/meminfo in bytes (None where unknown)."""
     try:
@@ -334,9 +340,9 @@ class RenderTarget:
             if fmt not in COLOR_FORMATS:
                 accepted = ", ".join(COLOR_FORMATS)
                 raise InputError(f"unknown colour format {fmt!r}", hint=f"use one of {accepted}")
-        texel = sum(COLOR_FORMATS[f].components * int(COLOR_FORMATS[f].dtype[1]) for _, f in colors)
+        texel = _texel_bytes([f for _, f in colors], depth=True)  # as if with depth: an upper bound
         _check_memory(
-            name, self.size, self.layers, self.size[0] * self.size[1] * self.layers * (texel + 4)
+            name, self.size, self.layers, self.size[0] * self.size[1] * self.layers * texel
         )
         try:
             self._allocate(ctx, colors, depth)
@@ -405,12 +411,7 @@ class RenderTarget:
     def nbytes(self) -> int:
         """GPU memory the attachments take (what the session's caches count)."""
         width, height = self.size
-        texel = 0
-        for attachment in self.attachments:
-            components, dtype = COLOR_FORMATS[attachment.format]
-            texel += components * int(dtype[1])
-        if self.depth is not None:
-            texel += 4
+        texel = _texel_bytes([a.format for a in self.attachments], depth=self.depth is not None)
         return width * height * self.layers * texel
 
     @property

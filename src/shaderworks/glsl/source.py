@@ -11,7 +11,6 @@ from __future__ import annotations
 import os
 import re
 import stat as stat_mode
-import time
 from collections import OrderedDict
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
@@ -19,7 +18,7 @@ from importlib import resources
 from pathlib import Path
 
 from shaderworks.errors import GLSLError, InputError
-from shaderworks.filekinds import not_regular
+from shaderworks.filekinds import not_regular, recently_modified
 from shaderworks.glsl.preprocessor import (
     Conditions,
     Macro,
@@ -73,8 +72,6 @@ def looks_like_path(value: str) -> bool:
 # path -> ((st_mtime_ns, st_size), source): the most recently read shader files
 _FILE_CACHE: OrderedDict[str, tuple[tuple[int, int], ShaderSource]] = OrderedDict()
 _FILE_CACHE_MAX = 256
-# A file modified this recently may change again within one timestamp tick: read it again.
-_RACY_NS = 3_000_000_000
 
 MAX_SHADER_FILE_BYTES = 16 * 1024 * 1024
 """Largest shader file read (``SHADERWORKS_MAX_SHADER_FILE_BYTES`` raises it): a bigger file
@@ -159,7 +156,7 @@ def load_source(value: str | os.PathLike[str], *, label: str = "shader") -> Shad
         try:
             stat = os.stat(key)
             hit = _FILE_CACHE.get(key)
-            fresh = time.time_ns() - stat.st_mtime_ns < _RACY_NS
+            fresh = recently_modified(stat.st_mtime_ns)
             if hit is not None and hit[0] == (stat.st_mtime_ns, stat.st_size) and not fresh:
                 _FILE_CACHE.move_to_end(key)
                 return hit[1]

@@ -32,7 +32,15 @@ from typing import Any
 
 import numpy as np
 
-from shaderworks.errors import GLSLError, InputError, ProjectError, UniformError, did_you_mean
+from shaderworks.errors import (
+    GLSLError,
+    InputError,
+    ProjectError,
+    UniformError,
+    check_options,
+    check_whole,
+    did_you_mean,
+)
 from shaderworks.gl import draw as gl_draw
 from shaderworks.gl.feedback import Capture, run_capture
 from shaderworks.gl.gltypes import is_sampler
@@ -652,10 +660,8 @@ def render_project(
     An unknown option is an :class:`~shaderworks.errors.OptionError` (a TypeError too, with a
     did-you-mean), as :func:`shaderworks.render` gives.
     """
-    from shaderworks.api import _known_options, _whole
-
-    _known_options(unknown, RENDER_PROJECT_OPTIONS)
-    frame = _whole(frame, "frame", minimum=0)
+    check_options(unknown, RENDER_PROJECT_OPTIONS)
+    frame = check_whole(frame, "frame", minimum=0)
     runner = ProjectRunner.open(
         path, size=size, uniforms=uniforms, defines=defines, camera=camera, turntable=turntable
     )
