@@ -35,7 +35,7 @@ def _frames(count: int, height: int = 16, width: int = 16) -> list[np.ndarray]:
 
 
 def _leftovers(folder: Path) -> list[str]:
-    return sorted(p.name for p in folder.rglob("*") if writers._TMP_MARK in p.name)
+    return sorted(p.name for p in folder.rglob("*") if writers.TEMP_PREFIX in p.name)
 
 
 # -- single images ---------------------------------------------------------------

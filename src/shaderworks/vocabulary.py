@@ -71,11 +71,6 @@ class PrimitiveInfo(NamedTuple):
     gs_vertices: int  # gl_in.length() in a geometry shader
     adjacency: bool
 
-    @property
-    def gl_name(self) -> str:
-        """``GL_TRIANGLES`` and so on."""
-        return "GL_" + self.name.upper()
-
 
 PRIMITIVE_TABLE: tuple[PrimitiveInfo, ...] = (
     PrimitiveInfo("points", 0x0, "points", 1, False),

@@ -10,7 +10,6 @@ from typing import TYPE_CHECKING, cast
 from shaderworks.cli.main import parse_defines, parse_sets
 from shaderworks.errors import InputError
 from shaderworks.progress import progress_bar
-from shaderworks.scene.primitives import check_primitive
 
 if TYPE_CHECKING:
     import numpy as np
@@ -51,7 +50,6 @@ def _draw_from_args(args: argparse.Namespace):  # noqa: ANN202
             "nothing to render",
             hint="give --fragment (and --vertex, --geometry) or a project folder",
         )
-    check_primitive(args.primitive, place="--primitive")
     if args.point_size != 1.0:  # 1 is the GL minimum: every driver draws it
         from shaderworks.gl.context import point_size_range
 
@@ -249,7 +247,6 @@ def cmd_check(args: argparse.Namespace) -> int:
         return 0
     if not (args.vertex or args.fragment or args.shader or args.geometry):
         raise InputError("nothing to check", hint="give --vertex/--geometry/--fragment or --shader")
-    check_primitive(args.primitive, place="--primitive")
     compiled = api.check(
         args.vertex,
         args.fragment,

@@ -162,7 +162,7 @@ def port_option(text: str) -> int:
     return check_port(_integer("--port", text, "0..65535"), place="--port")
 
 
-def choice(flag: str, choices: Sequence[str], normalise: Any = None):  # noqa: ANN201
+def choice(flag: str, choices: Sequence[str]):  # noqa: ANN201
     """An argparse type: one of ``choices`` (any case), with a did-you-mean for typos."""
 
     def parse(text: str) -> str:

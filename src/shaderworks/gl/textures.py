@@ -271,15 +271,19 @@ def _cube_from_file(file: Path, *, filter: str) -> moderngl.TextureCube:
     return texture_cube(cube_faces_from_equirect(panorama, size), filter=filter, place=str(file))
 
 
+_FileTexture = moderngl.Texture | moderngl.Texture3D | moderngl.TextureCube
+
+
 def _cached_file_texture(
     file: Path,
     options: tuple[str, ...],
-    build: Callable[[], moderngl.Texture3D | moderngl.TextureCube],
-) -> moderngl.Texture3D | moderngl.TextureCube:
+    build: Callable[[], _FileTexture],
+    info: os.stat_result | None = None,
+) -> _FileTexture:
     """``build()``, cached in the session's ``textures`` by path and options until the file's
-    modification time or size changes (as :func:`texture_from_file` does for 2D)."""
+    modification time or size changes (the old version is then replaced)."""
     try:
-        info = file.stat()
+        info = info or file.stat()
     except OSError:
         return build()  # the loader says what is wrong with the path
     key = ("file", str(file.resolve()), *options)
@@ -288,12 +292,20 @@ def _cached_file_texture(
     if hit is not None and hit[0] == (info.st_mtime_ns, info.st_size):
         return hit[1]
     texture = build()
-    texels = 6 * texture.size[0] * texture.size[1]
-    if isinstance(texture, moderngl.Texture3D):
-        texels = texture.size[0] * texture.size[1] * texture.size[2]
-    nbytes = texels * texture.components * 4
-    cache.put(key, ((info.st_mtime_ns, info.st_size), texture), nbytes)
+    cache.put(key, ((info.st_mtime_ns, info.st_size), texture), _texture_nbytes(texture))
     return texture
+
+
+def _texture_nbytes(texture: _FileTexture) -> int:
+    """What a texture takes in memory (what the session's cache counts)."""
+    width, height = texture.size[0], texture.size[1]
+    if isinstance(texture, moderngl.Texture3D):
+        texels = width * height * texture.size[2]
+    elif isinstance(texture, moderngl.TextureCube):
+        texels = 6 * width * height
+    else:
+        texels = width * height
+    return texels * texture.components * int(texture.dtype[1])
 
 
 def texture_from_file(
@@ -314,12 +326,11 @@ def texture_from_file(
             f"texture file {file} is not a regular file ({file_kind(info.st_mode)})",
             hint="give an image or .npy file",
         )
-    key = ("file", str(file.resolve()), filter, wrap)
-    cache = session().textures
-    hit = cache.get(key)
-    if hit is not None and hit[0] == (info.st_mtime_ns, info.st_size):
-        return hit[1]
-    texture = texture_2d(load_texture_image(file), filter=filter, wrap=wrap, place=str(file))
-    nbytes = texture.width * texture.height * texture.components * int(texture.dtype[1])
-    cache.put(key, ((info.st_mtime_ns, info.st_size), texture), nbytes)
+    texture = _cached_file_texture(
+        file,
+        (filter, wrap),
+        lambda: texture_2d(load_texture_image(file), filter=filter, wrap=wrap, place=str(file)),
+        info,
+    )
+    assert isinstance(texture, moderngl.Texture)  # what the builder made
     return texture

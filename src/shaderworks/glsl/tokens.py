@@ -15,7 +15,6 @@ GLSL has no string literals, so ``//`` and ``/*`` always open comments.
 from __future__ import annotations
 
 import re
-from bisect import bisect_right
 from dataclasses import dataclass, field
 from typing import NamedTuple
 
@@ -136,10 +135,6 @@ class Scanned:
     @property
     def line_count(self) -> int:
         return len(self.line_starts)
-
-    def line_of(self, offset: int) -> int:
-        """0-based line of a character offset."""
-        return bisect_right(self.line_starts, offset) - 1
 
 
 def scan(text: str) -> Scanned:

@@ -70,7 +70,6 @@ OutputKind = Literal["image", "video", "sequence"]
 
 # One printf-style integer field such as %d or %04d in a sequence file name.
 _FIELD = re.compile(r"%(0?[1-9]\d*)?d")
-_TMP_MARK = ".tmp-"
 TEMP_PREFIX = ".shaderworks.tmp-"
 MANIFEST_NAME = ".shaderworks-frames.json"
 # Temp names carry the host too: on a folder shared between machines a PID means nothing

@@ -217,6 +217,13 @@ class ProjectRunner:
             except GLSLError as exc:
                 raise self._capture_placed(exc, render_pass) from None
             self._check_inputs(render_pass, compiled)
+            # fixed once compiled: checked here, not on every frame
+            gl_draw.check_geometry_input(
+                compiled,
+                render_pass.primitive,
+                place=f"{self.project.file}: {render_pass.key}.primitive",
+                option="the pass's primitive key",
+            )
             self._programs[render_pass.name] = compiled
         return compiled
 
@@ -541,12 +548,6 @@ class ProjectRunner:
                 pass_state = self._cube_pass(render_pass, compiled, pass_state, uniforms, places)
             matrices = FrameMatrices(pass_state)
             place = f"{self.project.file}: {render_pass.key}"
-            gl_draw.check_geometry_input(
-                compiled,
-                render_pass.primitive,
-                place=f"{place}.primitive",
-                option="the pass's primitive key",
-            )
             if render_pass.capture:
                 self.captures[render_pass.name] = run_capture(
                     compiled,
