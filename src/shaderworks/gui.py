@@ -25,12 +25,10 @@ from shaderworks.errors import (
     GLWorkerError,
     InputError,
     ShaderworksError,
-    UniformError,
-    did_you_mean,
 )
 from shaderworks.gl.worker import ProcessGLWorker
 from shaderworks.image import png_bytes
-from shaderworks.project.runner import CUBE_SETTINGS, ProjectRunner
+from shaderworks.project.runner import ProjectRunner
 
 
 def controls(runner: ProjectRunner) -> list[dict[str, Any]]:
@@ -201,7 +199,7 @@ def worker_controls(project: str) -> list[dict[str, Any]]:
 def worker_render_png(project: str, values: Mapping[str, object]) -> bytes:
     """``project`` rendered with ``values`` as a PNG (runs in the worker)."""
     runner = _runner(project)
-    check_uniform_names(runner, values)
+    runner.check_uniform_names(values, place="render.png query")
     runner.extra_uniforms = dict(values)
     return png_bytes(runner.render_frame(0))
 
@@ -249,24 +247,6 @@ class _Handler(BaseHTTPRequestHandler):
 
 def _controls_json(project: str) -> str:
     return json.dumps(worker_controls(project))
-
-
-def check_uniform_names(runner: ProjectRunner, values: Mapping[str, object]) -> None:
-    """Refuse a value for a uniform no pass declares, as ``render --set`` does."""
-    declared: set[str] = set()
-    for render_pass in runner.project.passes:
-        declared |= set(runner.program(render_pass).declared)
-    cube_project = any(t.cube for t in runner.project.targets.values())
-    for name in values:
-        if cube_project and name in CUBE_SETTINGS:
-            continue  # the runner itself reads them
-        if name.split("[")[0].split(".")[0] not in declared:
-            hint = did_you_mean(name, declared) or (
-                "declared uniforms: " + (", ".join(sorted(declared)) or "none")
-            )
-            raise UniformError(
-                f"no pass declares a uniform named {name!r}", place="render.png query", hint=hint
-            )
 
 
 def check_port(port: object, place: str = "port") -> int:

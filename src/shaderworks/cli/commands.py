@@ -370,7 +370,7 @@ def cmd_noise(args: argparse.Namespace) -> int:
     if kind in ("value", "perlin", "simplex") and (args.octaves or 1) > 1:
         options["kind"] = kind
         kind = "fbm"
-    if kind in ("fbm", "turbulence", "ridged"):
+    if kind in _FRACTAL_KINDS:
         options.update(
             octaves=args.octaves or 5, lacunarity=args.lacunarity, persistence=args.persistence
         )
@@ -404,7 +404,6 @@ def cmd_noise(args: argparse.Namespace) -> int:
     return 0
 
 
-_TILEABLE_KINDS = ("perlin", "simplex", "fbm", "turbulence", "ridged")
 
 
 def _check_noise_grid(args: argparse.Namespace, kind: str, scale: list[float]) -> None:
@@ -422,9 +421,11 @@ def _check_noise_grid(args: argparse.Namespace, kind: str, scale: list[float]) -
         )
     if not args.tile:
         return
-    if kind not in _TILEABLE_KINDS:
+    from shaderworks.noise.api import TILEABLE_KINDS
+
+    if kind not in TILEABLE_KINDS:
         raise InputError(
-            f"--tile: {args.kind} noise cannot tile", hint="tile " + ", ".join(_TILEABLE_KINDS)
+            f"--tile: {args.kind} noise cannot tile", hint="tile " + ", ".join(TILEABLE_KINDS)
         )
     axes = ("width", "height", "depth")
     for axis, cells in zip(axes, scale, strict=False):

@@ -24,7 +24,8 @@ _KINDS: dict[str, tuple[str, str, dict[str, Any]]] = {
     "warped": ("warp", "warped_noise", {}),
 }
 KINDS = tuple(_KINDS)
-_TILEABLE = ("perlin", "simplex", "fbm", "turbulence", "ridged")
+TILEABLE_KINDS = ("perlin", "simplex", "fbm", "turbulence", "ridged")
+"""Noise kinds with a periodic (seamless) variant."""
 
 
 def _check_backend(backend: str) -> None:
@@ -345,7 +346,7 @@ def grid(
         options["seed"] = check_seed(options["seed"])
     step = tuple(s / n for s, n in zip(scales, sizes, strict=True))
     if tile:
-        if kind not in _TILEABLE:
+        if kind not in TILEABLE_KINDS:
             raise InputError(
                 f"{kind} noise cannot tile",
                 place="tile",

@@ -259,25 +259,28 @@ class ProjectRunner:
         """Compile every pass and check the project's uniforms against the shaders."""
         for render_pass in self.project.passes:
             self.program(render_pass)
-        self._check_global_uniforms()
+        self.check_uniform_names(
+            {**self.project.uniforms, **self.extra_uniforms},
+            place=f"{self.project.file}: [uniforms]",
+        )
         return [p.name for p in self.project.passes]
 
-    def _check_global_uniforms(self) -> None:
+    def check_uniform_names(self, values: Mapping[str, object], *, place: str) -> None:
+        """Refuse a value for a uniform no pass declares (``place`` names where it came from),
+        as ``render --set`` does; compiles the passes not compiled yet."""
         declared: set[str] = set()
-        for compiled in self._programs.values():
-            declared |= set(compiled.declared)
+        for render_pass in self.project.passes:
+            declared |= set(self.program(render_pass).declared)
         cube_project = any(t.cube for t in self.project.targets.values())
-        for name in {**self.project.uniforms, **self.extra_uniforms}:
+        for name in values:
             if cube_project and name in CUBE_SETTINGS:
                 continue  # the runner itself reads them
             if name.split("[")[0].split(".")[0] not in declared:
                 hint = did_you_mean(name, declared) or (
-                    "declared uniforms: " + ", ".join(sorted(declared))
+                    "declared uniforms: " + (", ".join(sorted(declared)) or "none")
                 )
                 raise UniformError(
-                    f"no pass declares a uniform named {name!r}",
-                    place=f"{self.project.file}: [uniforms]",
-                    hint=hint,
+                    f"no pass declares a uniform named {name!r}", place=place, hint=hint
                 )
 
     def mesh(self, render_pass: Pass) -> Mesh:
