@@ -606,9 +606,11 @@ class FrameWriter:
 
     def _finish_sequence(self) -> Path:
         assert self._stage is not None
+        manifest = _read_manifest(self._folder)
+        earlier = manifest.get(self._prefix + self._field + self._tail)
         # Checked here, once every frame is written: a full or read-only disk met while
         # writing is the first news; the user's files are untouched either way.
-        self._refuse_foreign_frames(range(self.frames_written))
+        self._refuse_foreign_frames(range(self.frames_written), earlier)
         with reporting(self.path):
             for index in range(self.frames_written):
                 name = self._frame_name(index)
@@ -616,50 +618,51 @@ class FrameWriter:
             self._stage.rmdir()
             self._stage = None
             self._made_folder = None
-            self._remove_frames_of_earlier_runs()
+            self._remove_frames_of_earlier_runs(manifest, earlier)
         return self._folder
 
-    def _refuse_foreign_frames(self, indices: range) -> None:
+    def _refuse_foreign_frames(self, indices: range, earlier: dict[str, int] | None) -> None:
         """Refuse to replace a frame file that the manifest does not say an earlier render
         wrote (or that changed since): it is the user's own."""
-        earlier = _read_manifest(self._folder).get(self._prefix + self._field + self._tail)
         for index in indices:
             path = self._folder / self._frame_name(index)
-            try:
-                info = path.lstat()
-            except OSError:
-                continue
-            ours = (
-                earlier is not None
-                and index < earlier["frames"]
-                and path.is_file()
-                and info.st_mtime_ns <= earlier["written_ns"]
-            )
-            if not ours:
+            written = _written_by(path, earlier, index)
+            if written is False:
                 raise InputError(
                     f"{path} exists and was not written by an earlier render (or was changed "
                     "since): it would be replaced",
                     hint="move or delete it, or render into another folder or pattern",
                 )
 
-    def _remove_frames_of_earlier_runs(self) -> None:
+    def _remove_frames_of_earlier_runs(
+        self, manifest: dict[str, dict[str, int]], earlier: dict[str, int] | None
+    ) -> None:
         """Delete frames of this pattern numbered past the new end that an earlier render
         wrote, as its manifest says, and that nobody changed since; record this render."""
-        pattern = self._prefix + self._field + self._tail
-        manifest = _read_manifest(self._folder)
-        earlier = manifest.get(pattern)
         if earlier is not None:
             for index in range(self.frames_written, earlier["frames"]):
                 path = self._folder / self._frame_name(index)
-                try:
-                    info = path.lstat()
-                except OSError:
-                    continue
                 # A file changed after that render finished is the user's now: keep it.
-                if path.is_file() and info.st_mtime_ns <= earlier["written_ns"]:
+                if _written_by(path, earlier, index):
                     path.unlink()
+        pattern = self._prefix + self._field + self._tail
         manifest[pattern] = {"frames": self.frames_written, "written_ns": time.time_ns()}
         _write_manifest(self._folder, manifest)
+
+
+def _written_by(path: Path, earlier: dict[str, int] | None, index: int) -> bool | None:
+    """Whether frame ``index`` at ``path`` is the unchanged work of the render the manifest
+    entry ``earlier`` records; None when there is no such file."""
+    try:
+        info = path.lstat()
+    except OSError:
+        return None
+    return (
+        earlier is not None
+        and index < earlier["frames"]
+        and path.is_file()
+        and info.st_mtime_ns <= earlier["written_ns"]
+    )
 
 
 # GIF stores each frame's delay in hundredths of a second, in 16 bits; browsers show a
