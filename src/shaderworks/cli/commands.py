@@ -139,6 +139,8 @@ def _refuse_output_over_inputs(output: Path, args: argparse.Namespace) -> None:
     texture given with --set, the project file): writing it would destroy that input."""
     import os
 
+    if not output.is_file():
+        return  # nothing there to overwrite
     inputs: list[tuple[str, str]] = [
         (flag, value)
         for flag, value in (
@@ -156,11 +158,9 @@ def _refuse_output_over_inputs(output: Path, args: argparse.Namespace) -> None:
         inputs.append(
             ("the project", str(project / "shaderworks.toml" if project.is_dir() else project))
         )
-    if not output.is_file():
-        return
     for flag, value in inputs:
-        try:
-            same = Path(value).is_file() and os.path.samefile(value, output)
+        try:  # samefile raises for a path that does not exist (GLSL text, a mesh name)
+            same = os.path.samefile(value, output)
         except (OSError, ValueError):  # GLSL text, a built-in mesh name, a number
             same = False
         if same:
