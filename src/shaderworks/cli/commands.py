@@ -404,8 +404,6 @@ def cmd_noise(args: argparse.Namespace) -> int:
     return 0
 
 
-
-
 def _check_noise_grid(args: argparse.Namespace, kind: str, scale: list[float]) -> None:
     """What the grid options mean together, checked with the flags' names."""
     from shaderworks.vocabulary import MAX_SIZE
