@@ -2,11 +2,16 @@
 
 A shader that declares one of these names gets it fed automatically. Names follow the lecture
 (ShaderEd's ``ModelToWorldMatrix``, ``CameraMatrix``, ``ProjectionMatrix``), plus the usual
-companions and the names glslViewer (``u_time``) and Shadertoy (``iTime``) users expect.
+companions and the names other tools' users expect: glslViewer and The Book of Shaders
+(``u_time``), Shadertoy (``iTime``), LearnOpenGL (``model``, ``view``, ``projection``,
+``viewPos``), opengl-tutorial.org (``MVP``) and three.js (``modelViewMatrix``), with the
+``u_model``/``uModel`` spellings of the LearnOpenGL names. A name is fed only when the shader's
+declared type fits (a ``uniform int model`` is left alone), and a value the user sets wins.
 """
 
 from __future__ import annotations
 
+import time as _clock
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -28,10 +33,21 @@ class FrameState:
     frame: int = 0
     mouse: tuple[float, float] = (0.0, 0.0)
     lights: list[Light] = field(default_factory=list)
+    # (year, month, day, seconds since midnight), local time: Shadertoy's iDate and
+    # glslViewer's u_date. Taken when the state is made; set it for reproducible renders.
+    date: tuple[float, float, float, float] = field(default_factory=lambda: local_date())
 
     @property
     def aspect(self) -> float:
         return self.size[0] / self.size[1]
+
+
+def local_date(seconds: float | None = None) -> tuple[float, float, float, float]:
+    """(year, month 1-12, day, seconds since midnight) of the local clock."""
+    now = _clock.time() if seconds is None else seconds
+    t = _clock.localtime(now)
+    midnight = t.tm_hour * 3600 + t.tm_min * 60 + t.tm_sec + (now % 1.0)
+    return (float(t.tm_year), float(t.tm_mon), float(t.tm_mday), float(midnight))
 
 
 _CAMERA_MATRICES: dict[tuple[Camera, float], tuple[np.ndarray, np.ndarray]] = {}
@@ -157,6 +173,51 @@ def _light_color(fm: FrameMatrices) -> tuple[float, ...]:
     return tuple(float(c) * light.intensity for c in light.color)
 
 
+def _frame_rate(fm: FrameMatrices) -> float:
+    delta = float(fm.state.time_delta)
+    return 1.0 / delta if delta > 0.0 else 0.0
+
+
+def _shadertoy_date(fm: FrameMatrices) -> tuple[float, float, float, float]:
+    year, month, day, seconds = fm.state.date
+    return (year, month - 1.0, day, seconds)  # Shadertoy counts months from 0 (JavaScript)
+
+
+def _time(fm: FrameMatrices) -> float:
+    return float(fm.state.time)
+
+
+# LearnOpenGL's names, also spelt u_model and uModel (engines and tutorials use all three).
+_ENGINE_NAMES: dict[str, tuple[str, Provider]] = {
+    "model": ("mat4", _MODEL),
+    "view": ("mat4", _VIEW),
+    "projection": ("mat4", _PROJ),
+    # world space: LearnOpenGL lights in world space (FragPos = model * aPos)
+    "normalMatrix": ("mat3", _normal_model),
+    "modelView": ("mat4", _MV),
+    "viewProjection": ("mat4", _VP),
+    "mvp": ("mat4", _MVP),
+    "viewPos": ("vec3", _eye),
+    "cameraPos": ("vec3", _eye),
+    "camPos": ("vec3", _eye),
+    "eyePos": ("vec3", _eye),
+    "lightPos": ("vec3", _light_pos),
+    "lightColor": ("vec3", _light_color),
+    "time": ("float", _time),
+    "resolution": ("vec2", _resolution),
+}
+
+
+def _spellings(names: dict[str, tuple[str, Provider]]) -> dict[str, tuple[str, Provider]]:
+    out: dict[str, tuple[str, Provider]] = {}
+    for name, entry in names.items():
+        capital = name[0].upper() + name[1:]
+        out[name] = entry
+        out["u_" + name] = entry
+        out["u" + capital] = entry
+    return out
+
+
 BUILTIN_UNIFORMS: dict[str, tuple[str, Provider]] = {
     # the lecture's (ShaderEd-style) names
     "ModelToWorldMatrix": ("mat4", _MODEL),
@@ -194,12 +255,29 @@ BUILTIN_UNIFORMS: dict[str, tuple[str, Provider]] = {
     "u_projectionMatrix": ("mat4", _PROJ),
     "u_modelViewProjectionMatrix": ("mat4", _MVP),
     "u_normalMatrix": ("mat3", _normal_mv),
+    "u_cameraPosition": ("vec3", _eye),
+    "u_date": ("vec4", lambda fm: fm.state.date),
+    # LearnOpenGL and engines (u_normalMatrix stays glslViewer's: view space)
+    **{k: v for k, v in _spellings(_ENGINE_NAMES).items() if k != "u_normalMatrix"},
+    # opengl-tutorial.org
+    "MVP": ("mat4", _MVP),
+    "LightPosition_worldspace": ("vec3", _light_pos),
+    # three.js ShaderMaterial (normalMatrix is LearnOpenGL's above)
+    "modelMatrix": ("mat4", _MODEL),
+    "viewMatrix": ("mat4", _VIEW),
+    "projectionMatrix": ("mat4", _PROJ),
+    "modelViewMatrix": ("mat4", _MV),
+    "cameraPosition": ("vec3", _eye),
     # Shadertoy
     "iTime": ("float", lambda fm: float(fm.state.time)),
     "iTimeDelta": ("float", lambda fm: float(fm.state.time_delta)),
     "iFrame": ("int", lambda fm: int(fm.state.frame)),
     "iResolution": ("vec3", lambda fm: (*_resolution(fm), 1.0)),
     "iMouse": ("vec4", lambda fm: (*map(float, fm.state.mouse), 0.0, 0.0)),
+    "iGlobalTime": ("float", _time),  # Shadertoy's name for iTime before 2017
+    "iFrameRate": ("float", _frame_rate),
+    "iDate": ("vec4", _shadertoy_date),
+    "iSampleRate": ("float", lambda fm: 44100.0),
     # what the legacy up-converter declares for gl_ModelViewMatrix and friends
     "sw_ModelViewMatrix": ("mat4", _MV),
     "sw_ModelViewProjectionMatrix": ("mat4", _MVP),
