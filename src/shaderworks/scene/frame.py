@@ -318,3 +318,60 @@ _FILL_ONE = frozenset(
 def builtin_fill(name: str) -> float:
     """The value of the components a built-in lacks when it is declared with more of them."""
     return 1.0 if name in _FILL_ONE else 0.0
+
+
+_PROVIDER_MEANINGS: dict[Provider, str] = {
+    _MODEL: "the model matrix (the project's model transform; identity by default)",
+    _VIEW: "the camera's view matrix (--camera, --turntable)",
+    _PROJ: "the camera's projection matrix (--camera fov, the render's aspect)",
+    _MV: "model-view matrix (model, then --camera)",
+    _VP: "view-projection matrix (--camera)",
+    _MVP: "model-view-projection matrix (model, --camera)",
+    _normal_mv: "normal matrix of the model-view matrix (view space)",
+    _normal_model: "normal matrix of the model matrix (world space)",
+    _eye: "the camera position (--camera eye)",
+    _light_pos: "the first light's position (project [[lights]]; default: above the camera)",
+    _light_color: "the first light's colour times its intensity",
+    _resolution: "the render size in pixels (--size)",
+    _time: "the time in seconds (--time; advances per frame)",
+    _frame_rate: "frames per second (--fps)",
+    _shadertoy_date: "the local date: year, month 0-11, day, seconds since midnight",
+}
+_NAME_MEANINGS = {
+    "TimeDelta": "seconds between frames (1 / --fps)",
+    "Frame": "the frame number (0 for a still)",
+    "Mouse": "the mouse position in pixels (0,0 headless)",
+    "iResolution": "the render size in pixels, and 1 (pixel aspect)",
+    "iMouse": "Shadertoy's mouse: position and click (zeros headless)",
+    "iSampleRate": "the audio sample rate, 44100",
+    "u_date": "the local date: year, month 1-12, day, seconds since midnight",
+    "ProjectionMatrix": "the projection matrix, times the camera when CameraMatrix is unused",
+    "WorldToModelMatrix": "the inverse of the model matrix",
+    "CameraToWorldMatrix": "the inverse of the camera's view matrix",
+    "InverseProjectionMatrix": "the inverse of the projection matrix",
+}
+_SAME_AS = {
+    "time": ("Time", "u_time", "iTime"),
+    "TimeDelta": ("u_delta", "iTimeDelta"),
+    "Frame": ("FrameIndex", "u_frame", "iFrame"),
+    "Mouse": ("u_mouse",),
+}
+
+
+def builtin_meaning(name: str) -> str:
+    """What a predefined uniform holds, in words (for ``shaderworks doctor --shader``)."""
+    for base, aliases in _SAME_AS.items():
+        if name in aliases:
+            name = base
+            break
+    if name in _NAME_MEANINGS:
+        return _NAME_MEANINGS[name]
+    entry = BUILTIN_UNIFORMS.get(name)
+    if entry is None:
+        raise KeyError(name)
+    meaning = _PROVIDER_MEANINGS.get(entry[1])
+    if meaning is not None:
+        return meaning
+    if name.startswith("sw_"):
+        return f"the legacy built-in gl_{name[3:]} (converted)"
+    return "computed from the camera and model matrices"
