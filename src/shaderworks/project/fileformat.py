@@ -79,6 +79,8 @@ from shaderworks.vocabulary import (
 )
 
 SCREEN = "screen"
+PREVIOUS = "previous"
+"""The input suffix that reads a feedback target's previous frame: ``"bufA.previous"``."""
 BUILTIN_MESHES: tuple[str, ...] = (*_SCENE_MESHES, NO_MESH)
 """Mesh names that are not files. "quad" is the fullscreen quad, "none" draws no attributes."""
 MAX_INT = 2**31 - 1
@@ -872,6 +874,14 @@ class TargetTable(_Table):
         default=False,
         description="A cube-map target (6 layers, square), sampled as samplerCube.",
     )
+    feedback: bool = Field(
+        default=False,
+        description="Keep the previous frame (ping-pong: two textures swapped each frame). "
+        "A pass drawing into this target may sample it and reads the previous frame's "
+        'content, as does any pass before its first writer or any input "NAME.previous" '
+        '/ "NAME.ATTACHMENT.previous"; frame 0 reads the first writer\'s clear colour '
+        "(zeros when it keeps).",
+    )
 
     @model_validator(mode="before")
     @classmethod
@@ -887,6 +897,19 @@ class TargetTable(_Table):
                 f"a cube target has 6 layers, not {self.layers}",
                 "leave layers out",
                 sub=("layers",),
+            )
+        if self.feedback and (self.cube or (self.layers or 1) > 1):
+            raise _bad(
+                "feedback targets are 2D: a layered or cube target cannot keep its previous frame",
+                "leave feedback out, or draw into a 2D target",
+                sub=("feedback",),
+            )
+        if self.feedback and PREVIOUS in self.attachments:
+            raise _bad(
+                f"an attachment of a feedback target cannot be called {PREVIOUS!r}: "
+                f'"NAME.{PREVIOUS}" reads the previous frame',
+                "rename the attachment",
+                sub=("colors", PREVIOUS),
             )
         return self
 
@@ -1354,8 +1377,20 @@ def _check_pass(doc: ProjectFile, index: int, names: list[str], pass_targets: li
             )
 
 
+def split_previous(source: str) -> tuple[str, bool]:
+    """An input's source without its ``.previous`` suffix, and whether it had one."""
+    suffix = "." + PREVIOUS
+    if source.endswith(suffix) and len(source) > len(suffix):
+        return source[: -len(suffix)], True
+    return source, False
+
+
 def split_source(doc: ProjectFile, source: str) -> tuple[str | None, str | None, str | None]:
-    """An input's source as (texture, target, attachment); None where it names nothing."""
+    """An input's source as (texture, target, attachment); None where it names nothing.
+
+    A ``.previous`` suffix (a feedback target's previous frame) is not part of it: strip it
+    with :func:`split_previous` first.
+    """
     if "." in source:
         target, attachment = source.split(".", 1)
         return None, target, attachment
@@ -1379,8 +1414,16 @@ def _check_input(
 ) -> None:
     at = key_path(key_path(key_path("passes", index), "inputs"), sampler)
     targets = [SCREEN, *doc.targets]
+    written = source
+    source, previous = split_previous(source)
     texture, target_name, attachment = split_source(doc, source)
     if texture is not None:
+        if previous:
+            raise _bad(
+                f"{show(written)}: {texture!r} is a texture, which has no previous frame",
+                f"write just {show(texture)}",
+                at=at,
+            )
         return
     if target_name is None:
         choices = list(doc.textures) + [
@@ -1412,14 +1455,28 @@ def _check_input(
             suggest(attachment or "", accepted),
             at=at,
         )
-    if pass_targets[index] == target_name:
+    feedback = target_name != SCREEN and doc.targets[target_name].feedback
+    if previous and not feedback:
+        raise _bad(
+            f"{label} samples {show(written)}, but target {target_name!r} keeps no previous frame",
+            f"set feedback = true in [targets.{target_name}]"
+            if target_name != SCREEN
+            else "draw into a target with feedback = true and read that",
+            at=at,
+        )
+    if pass_targets[index] == target_name and not feedback:
         raise _bad(
             f"{label} samples {show(source)} while drawing into {target_name!r}; "
             "a pass cannot read the target it renders into",
-            "render into another target and read that in a later pass (ping-pong)",
+            f"set feedback = true in [targets.{target_name}] to read its previous frame "
+            "(ping-pong), or render into another target and read that in a later pass"
+            if target_name != SCREEN
+            else "render into another target and read that in a later pass (ping-pong)",
             at=at,
         )
     writers = [i for i, t in enumerate(pass_targets) if t == target_name]
+    if feedback and writers:
+        return  # before (or in) its first writer a feedback target holds the last frame
     if not any(i < index for i in writers):
         if writers:
             later = writers[0]

@@ -19,6 +19,13 @@ origin), with 90-degree square frusta from ``CubeNear`` to ``CubeFar`` (default 
   and friends are face 0's, ``Resolution`` is the face size;
 * ``CubeCenter``, ``CubeNear``, ``CubeFar`` are fed to shaders that declare them and are
   otherwise consumed by the runner (no "unknown uniform" error).
+
+Feedback targets (``[targets.NAME] feedback = true``) are two textures
+(:class:`~shaderworks.gl.pingpong.FeedbackTarget`) swapped at the start of every frame: the
+frame's passes draw into one while inputs resolved as ``previous`` (in or before the
+target's first writer, or ``"NAME.previous"``) read the other, last frame's. Frames then
+depend on each other, so :meth:`ProjectRunner.run_frame` runs them in order (a skipped frame
+is run first; an earlier frame starts again from frame 0).
 """
 
 from __future__ import annotations
@@ -44,6 +51,7 @@ from shaderworks.errors import (
 from shaderworks.gl import draw as gl_draw
 from shaderworks.gl.feedback import Capture, run_capture
 from shaderworks.gl.gltypes import is_sampler
+from shaderworks.gl.pingpong import FeedbackTarget
 from shaderworks.gl.program import CompiledProgram, build_program, request_from
 from shaderworks.gl.targets import RenderTarget, check_size
 from shaderworks.gl.textures import (
@@ -151,6 +159,8 @@ class ProjectRunner:
         self._programs: dict[str, CompiledProgram] = {}
         self._meshes: dict[str, Mesh] = {}
         self._targets: dict[str, RenderTarget] = {}
+        self._feedback: dict[str, FeedbackTarget] = {}
+        self._next_frame = 0  # the frame feedback targets are ready to run
         self._textures: dict[str, object] = {}
 
     @classmethod
@@ -297,6 +307,9 @@ class ProjectRunner:
         return mesh
 
     def target(self, name: str) -> RenderTarget:
+        """The render target ``name`` (of a feedback target: the one drawn this frame)."""
+        if self.project.targets[name].feedback:
+            return self.feedback_target(name).current
         target = self._targets.get(name)
         if target is None:
             spec = self.project.targets[name]
@@ -318,6 +331,24 @@ class ProjectRunner:
                 ) from None
             self._targets[name] = target
         return target
+
+    def feedback_target(self, name: str) -> FeedbackTarget:
+        """The two textures of a ``feedback = true`` target, made once (frame 0 reads the
+        first writer's clear colour, zeros when it keeps)."""
+        pair = self._feedback.get(name)
+        if pair is None:
+            spec = self.project.targets[name]
+            writers = self.project.writers_of(name)
+            initial = writers[0].clear if writers and writers[0].clear else (0.0, 0.0, 0.0, 0.0)
+            pair = FeedbackTarget(
+                spec.size,
+                [(a.name, a.format) for a in spec.colors],
+                depth=spec.depth,
+                name=name,
+                initial=initial,
+            )
+            self._feedback[name] = pair
+        return pair
 
     def texture(self, name: str) -> object:
         texture = self._textures.get(name)
@@ -433,6 +464,9 @@ class ProjectRunner:
         for sampler, ref in render_pass.inputs.items():
             if ref.texture is not None:
                 bound[sampler] = self.texture(ref.texture)
+            elif ref.previous:
+                previous = self.feedback_target(ref.target).previous  # type: ignore[arg-type]
+                bound[sampler] = previous.texture(ref.attachment)
             else:
                 bound[sampler] = self.target(ref.target).texture(ref.attachment)  # type: ignore[arg-type]
         return bound
@@ -536,9 +570,29 @@ class ProjectRunner:
         return replace(state, camera=cube_face_cameras(center, near, far)[0], size=size)
 
     def run_frame(self, index: int = 0, *, fps: float | None = None) -> None:
-        """Run every pass for frame ``index``."""
+        """Run every pass for frame ``index``.
+
+        With feedback targets frame n reads frame n-1, so frames run in order: asking for
+        a later frame first runs the ones skipped, an earlier one starts again from 0.
+        """
         if not self._programs:
             self.compile_all()
+        feedback = [n for n, t in self.project.targets.items() if t.feedback]
+        if not feedback:
+            self._run_passes(index, fps)
+            return
+        if index < self._next_frame:
+            for name in feedback:
+                self.feedback_target(name).reset()
+            self._next_frame = 0
+        for frame in range(self._next_frame, index + 1):
+            for name in feedback:
+                writers = self.project.writers_of(name)
+                self.feedback_target(name).advance(keep=bool(writers) and writers[0].clear is None)
+            self._run_passes(frame, fps)
+            self._next_frame = frame + 1
+
+    def _run_passes(self, index: int, fps: float | None) -> None:
         state = self.frame_state(index, fps or self.project.fps)
         for render_pass in self.project.passes:
             compiled = self.program(render_pass)

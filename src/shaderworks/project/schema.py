@@ -68,6 +68,11 @@ The format::
     layers = 1               # > 1: a layered target (texture array) written via gl_Layer
     cube = false             # true: a cube-map target (6 layers, square size), sampled as
                              # samplerCube; a layered target's pass needs a geometry shader
+    feedback = false         # true: keep the previous frame (ping-pong). A pass drawing
+                             # into it may sample it and reads the previous frame, as do
+                             # passes before its first writer and inputs "NAME.previous" /
+                             # "NAME.ATTACHMENT.previous"; frame 0 reads the first writer's
+                             # clear colour (zeros when it keeps). 2D targets only.
 
     [targets.env]            # a cube-map target, drawn in one pass through gl_Layer: its
     cube = true              # pass gets FaceViewProjection[6], centred at CubeCenter (set
@@ -100,7 +105,8 @@ The format::
     inputs = { gPosition = "gbuffer.position", gDepth = "gbuffer.depth", noiseTex = "noise" }
                              # sampler uniform -> texture name, "target.attachment",
                              # "target.depth", or "target" (its first colour). A target must be
-                             # drawn by an EARLIER pass, and never by this pass itself.
+                             # drawn by an EARLIER pass, and never by this pass itself,
+                             # unless it is a feedback target (its previous frame).
     uniforms = { radius = 0.5 }   # override [uniforms] for this pass
     defines = { SAMPLES = 16 }    # added to (and override) [defines]
     model = { translate = [0, 0, 0], rotate = [0, 30, 0], scale = 1.0 }
@@ -261,6 +267,7 @@ class Target:
     cube: bool = False
     implicit: bool = False  # True only for "screen"
     scale: float | None = None  # set when the size came from `scale` (a factor of project.size)
+    feedback: bool = False  # keeps its previous frame (two textures swapped each frame)
 
     def attachment(self, name: str) -> Attachment | None:
         """The colour attachment called ``name``, or None."""
@@ -319,6 +326,7 @@ class InputRef:
     texture: str | None = None
     target: str | None = None
     attachment: str | None = None
+    previous: bool = False  # a feedback target's previous frame, not this frame's content
 
     @property
     def kind(self) -> Literal["texture", "attachment"]:
@@ -631,6 +639,7 @@ def resolve(doc: ProjectFile, file: Path) -> Project:
             table.cube,
             False,
             table.scale,
+            table.feedback,
         )
     pass_targets = [p.target for p in doc.passes]
     passes = tuple(
@@ -682,11 +691,22 @@ def _resolve_pass(
     depth_write = p.depth_write if p.depth_write is not None else depth_test
     inputs: dict[str, InputRef] = {}
     for sampler, source in p.inputs.items():
-        texture, target_name, attachment = _fmt.split_source(doc, source)
+        base, previous = _fmt.split_previous(source)
+        texture, target_name, attachment = _fmt.split_source(doc, base)
         if texture is not None:
             inputs[sampler] = InputRef(sampler, source, texture=texture)
-        else:
-            inputs[sampler] = InputRef(sampler, source, target=target_name, attachment=attachment)
+            continue
+        assert target_name is not None  # the file format checked the source
+        if targets[target_name].feedback:
+            # in (or before) the target's first writer of a frame it holds the last frame
+            previous = previous or index <= pass_targets.index(target_name)
+        inputs[sampler] = InputRef(
+            sampler,
+            source,
+            target=target_name,
+            attachment=attachment,
+            previous=previous,
+        )
     mesh_file = None
     mesh = p.mesh
     if _fmt.is_mesh_file(p.mesh):
