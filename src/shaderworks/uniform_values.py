@@ -10,7 +10,8 @@ moderngl's ``uniform.value = ...`` expects:
   ``int`` or ``bool``;
 * a vector or matrix: a flat ``tuple`` of its components;
 * an array of ``n > 1`` elements: a ``tuple`` of ``n`` scalars, or of ``n`` tuples;
-* a sampler: the image file's path as a ``str`` (the GL layer loads the texture).
+* a sampler: the image file's path as a ``str`` (the GL layer loads the texture), with
+  its sampling options after a colon when it has any (see below).
 
 Accepted spellings:
 
@@ -29,6 +30,9 @@ Accepted spellings:
   ``uint`` / ``uvec``: the same, at least 0.
 * ``bool`` / ``bvec``: ``true``/``false``, ``1``/``0``, ``on``/``off``, ``yes``/``no``.
 * Arrays of length ``n``: ``n`` times the element's numbers, flat or nested.
+* Samplers: a file path, optionally followed by sampling options after a colon:
+  ``bricks.png:wrap=clamp,filter=nearest,mipmap`` (see :func:`split_sampler_value` and
+  :class:`SamplerOptions`). A ``samplerCube`` also takes a folder of six face images.
 """
 
 from __future__ import annotations
@@ -36,13 +40,15 @@ from __future__ import annotations
 import math
 import os
 import re
+from dataclasses import dataclass
 from pathlib import Path
 from typing import cast
 
 import numpy as np
 
-from shaderworks.errors import InputError, UniformError
+from shaderworks.errors import InputError, UniformError, did_you_mean
 from shaderworks.filekinds import file_kind
+from shaderworks.vocabulary import TEXTURE_WRAPS
 
 Scalar = float | int | bool
 UniformValue = Scalar | str | tuple[Scalar, ...] | tuple[tuple[Scalar, ...], ...]
@@ -202,6 +208,140 @@ def parse_set_option(text: str) -> tuple[str, str]:
             hint=f"write e.g. --set {name}=0.5",
         )
     return name, raw
+
+
+@dataclass(frozen=True)
+class SamplerOptions:
+    """How a sampler reads the texture given to it in a value (``FILE:options``).
+
+    ``wrap``: ``repeat``, ``clamp`` (to the edge) or ``mirror`` (mirrored repeat), for
+    coordinates outside 0..1; ``filter``: ``linear`` or ``nearest`` between texels;
+    ``mipmap``: build mipmaps and filter between them when the texture is minified;
+    ``flip``: ``none``, ``x``, ``y`` or ``xy`` mirrors the picture before upload (by
+    default an image shows upright with v = 0 at its bottom; ``flip=y`` puts row 0 of the
+    file at v = 0, as Direct3D-style code expects). Cube maps take ``filter`` and
+    ``mipmap`` only.
+    """
+
+    wrap: str = "repeat"
+    filter: str = "linear"
+    mipmap: bool = False
+    flip: str = "none"
+
+    def text(self) -> str:
+        """The options as written after the file (``""`` for the defaults)."""
+        items = []
+        if self.wrap != "repeat":
+            items.append(f"wrap={self.wrap}")
+        if self.filter != "linear":
+            items.append(f"filter={self.filter}")
+        if self.mipmap:
+            items.append("mipmap")
+        if self.flip != "none":
+            items.append(f"flip={self.flip}")
+        return ",".join(items)
+
+
+SAMPLER_OPTION_VALUES: dict[str, tuple[str, ...]] = {
+    "wrap": TEXTURE_WRAPS,
+    "filter": ("linear", "nearest"),
+    "mipmap": ("on", "off"),
+    "flip": ("none", "x", "y", "xy"),
+}
+"""Each sampler option and the values it accepts (``mipmap`` also takes true/false, 1/0,
+yes/no, and stands alone for ``mipmap=on``)."""
+
+# Bare words that stand for one option's value: "nearest" is filter=nearest.
+_SAMPLER_WORDS = {
+    **{value: ("wrap", value) for value in TEXTURE_WRAPS},
+    "linear": ("filter", "linear"),
+    "nearest": ("filter", "nearest"),
+    "mipmap": ("mipmap", "on"),
+}
+
+
+def split_sampler_value(text: str, *, place: str | None = None) -> tuple[str, SamplerOptions]:
+    """Split a sampler's value ``FILE[:OPTIONS]`` into the path and its options.
+
+    ``OPTIONS`` are comma-separated ``key=value`` items (:data:`SAMPLER_OPTION_VALUES`) or
+    bare words: a wrap mode, a filter, or ``mipmap``. The colon before them is the last one
+    in the value, and what follows it counts as options only when it holds no ``/``, ``\\``
+    or ``.``, so ``C:\\tex.png``, ``C:/tex.png`` and ``a:b.png`` stay paths; a value that
+    names an existing file is always a plain path. ``filter=mipmap`` (the project-file
+    spelling) means linear filtering with mipmaps.
+
+    Raises:
+        UniformError: an unknown option or value (repeated, with the accepted ones and a
+            did-you-mean), an option given twice, or options with no file before them.
+    """
+    value = text.strip()
+    head, colon, tail = value.rpartition(":")
+    if not colon or any(c in tail for c in "/\\.") or os.path.isfile(value):
+        return value, SamplerOptions()
+    if not head.strip():
+        raise UniformError(
+            f"no file before the sampler options in {text!r}",
+            place=place,
+            hint="write FILE:options, e.g. bricks.png:wrap=clamp,filter=nearest",
+        )
+    chosen: dict[str, str] = {}
+    for item in tail.split(","):
+        word = item.strip()
+        key, equals, choice = (part.strip().lower() for part in word.partition("="))
+        if not equals:
+            if key not in _SAMPLER_WORDS:
+                raise _option_error(word, text, place)
+            key, choice = _SAMPLER_WORDS[key]
+        elif key not in SAMPLER_OPTION_VALUES:
+            raise _option_error(key, text, place)
+        if key == "filter" and choice == "mipmap":
+            chosen.setdefault("mipmap", "on")
+            choice = "linear"
+        if key == "mipmap" and choice in _TRUE + _FALSE:
+            choice = "on" if choice in _TRUE else "off"
+        accepted = SAMPLER_OPTION_VALUES[key]
+        if choice not in accepted:
+            hint = did_you_mean(choice, accepted) or ""
+            raise UniformError(
+                f"{key}={choice!r} is not a {key} setting (in {text!r}); accepted: "
+                + ", ".join(accepted),
+                place=place,
+                hint=hint or f"write e.g. {head}:{key}={accepted[0]}",
+            )
+        if key in chosen and chosen[key] != choice:
+            raise UniformError(
+                f"the sampler option {key} is given twice ({chosen[key]} and {choice}) in {text!r}",
+                place=place,
+                hint=f"keep one {key}=...",
+            )
+        chosen[key] = choice
+    options = SamplerOptions(
+        wrap=chosen.get("wrap", "repeat"),
+        filter=chosen.get("filter", "linear"),
+        mipmap=chosen.get("mipmap") == "on",
+        flip=chosen.get("flip", "none"),
+    )
+    return head.strip(), options
+
+
+def _option_error(word: str, text: str, place: str | None) -> UniformError:
+    known = [*SAMPLER_OPTION_VALUES, *_SAMPLER_WORDS]
+    if not word:
+        return UniformError(
+            f"empty sampler option in {text!r}",
+            place=place,
+            hint="separate the options by single commas, e.g. tex.png:wrap=clamp,mipmap",
+        )
+    hint = did_you_mean(word, known)
+    listed = "; ".join(f"{k}={'|'.join(v)}" for k, v in SAMPLER_OPTION_VALUES.items())
+    return UniformError(
+        f"unknown sampler option {word!r} in {text!r}; accepted: {listed} (or a bare "
+        "wrap mode, filter or mipmap)",
+        place=place,
+        hint=(hint + " " if hint else "")
+        + "e.g. tex.png:wrap=clamp,filter=nearest,mipmap; a file whose name has a colon "
+        "is read as a path when it exists",
+    )
 
 
 def coerce_uniform(
@@ -537,14 +677,34 @@ def _sampler_path(
             place=place,
             hint=f"write e.g. --set {name}=textures/bricks.png",
         )
-    path = Path(str(value).strip())
+    file, options = split_sampler_value(str(value), place=place)
+    path = Path(file)
     if base_dir is not None and not path.is_absolute():
         path = Path(base_dir) / path
+    suffix = f":{options.text()}" if options.text() else ""
+    if glsl_type == "samplerCube" and path.is_dir():
+        from shaderworks.io.images import find_cube_faces
+
+        try:
+            find_cube_faces(path)  # six faces by one of the usual namings
+        except InputError as exc:
+            raise InputError(
+                f"{what}: {path} is not a regular file (a folder), and not a cube-map "
+                f"folder: {exc.message}",
+                place=place,
+                hint=exc.hint,
+            ) from None
+        return str(path) + suffix
     if path.exists() and not path.is_file():
         raise InputError(
             f"{what}: {path} is not a regular file ({file_kind(path.stat().st_mode)})",
             place=place,
-            hint="give an image file (PNG, JPEG, EXR...) or a .npy array",
+            hint="give an image file (PNG, JPEG, EXR...) or a .npy array"
+            + (
+                "; or a folder of six face images (px.png, nx.png, py.png, ny.png, pz.png, nz.png)"
+                if glsl_type == "samplerCube"
+                else ""
+            ),
         )
     if not path.is_file():
         raise InputError(
@@ -554,7 +714,7 @@ def _sampler_path(
             hint="check the path; relative paths start in "
             + (str(base_dir) if base_dir is not None else "the current folder"),
         )
-    return str(path)
+    return str(path) + suffix
 
 
 def describe_types() -> str:

@@ -3,7 +3,9 @@
 Every texture is checked against the driver's size limits before it is made
 (``GL_MAX_TEXTURE_SIZE``, ``GL_MAX_3D_TEXTURE_SIZE``, ``GL_MAX_CUBE_MAP_TEXTURE_SIZE``):
 GL would accept a larger one and sample it as black. :func:`texture_for_sampler` turns a
-file given to a sampler uniform into the texture its GLSL type samples.
+file given to a sampler uniform (with its ``FILE:options``, see
+:func:`shaderworks.uniform_values.split_sampler_value`) into the texture its GLSL type
+samples.
 """
 
 from __future__ import annotations
@@ -21,7 +23,15 @@ from shaderworks.errors import InputError, UniformError
 from shaderworks.filekinds import file_kind
 from shaderworks.gl.context import capabilities, get_context
 from shaderworks.gl.session import session
-from shaderworks.io.images import load_cube_faces, load_texture_image, load_texture_volume
+from shaderworks.gl.targets import _gl_function  # the raw GL calls moderngl lacks
+from shaderworks.io.images import (
+    find_cube_faces,
+    load_cube_faces,
+    load_cube_folder,
+    load_texture_image,
+    load_texture_volume,
+)
+from shaderworks.uniform_values import SamplerOptions, split_sampler_value
 from shaderworks.vocabulary import CUBE_FACES, TEXTURE_WRAPS, TextureFilter
 
 # The GL (min, mag) filters of each vocabulary TextureFilter.
@@ -31,6 +41,15 @@ FILTERS: dict[str, tuple[int, int]] = {
     TextureFilter.MIPMAP.value: (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR),
 }
 WRAPS = TEXTURE_WRAPS
+# Minifying filters with mipmaps, for each base filter.
+_MIPMAP_FILTERS = {
+    "linear": moderngl.LINEAR_MIPMAP_LINEAR,
+    "nearest": moderngl.NEAREST_MIPMAP_NEAREST,
+}
+_GL_TEXTURE_2D = 0x0DE1
+_GL_TEXTURE_3D = 0x806F
+_GL_TEXTURE_WRAP_S, _GL_TEXTURE_WRAP_T, _GL_TEXTURE_WRAP_R = 0x2802, 0x2803, 0x8072
+_GL_MIRRORED_REPEAT = 0x8370
 
 
 def _as_float(array: np.ndarray, place: str) -> np.ndarray:
@@ -75,24 +94,56 @@ def check_texture_size(size: Sequence[int], place: str, *, kind: str = "2d") -> 
     )
 
 
-def _setup(texture: moderngl.Texture | moderngl.Texture3D, filter: str, wrap: str) -> None:
+def _set_filter(
+    texture: moderngl.Texture | moderngl.Texture3D | moderngl.TextureCube,
+    filter: str,
+    mipmap: bool,
+) -> None:
+    """Filtering: ``filter`` between texels, and between mipmap levels when ``mipmap``
+    (``filter="mipmap"`` is linear with mipmaps, the project files' spelling)."""
     if filter not in FILTERS:
         raise InputError(f"unknown texture filter {filter!r}", hint="use " + ", ".join(FILTERS))
+    if filter == TextureFilter.MIPMAP:
+        filter, mipmap = "linear", True
+    if mipmap:
+        texture.build_mipmaps()
+        texture.filter = (_MIPMAP_FILTERS[filter], FILTERS[filter][1])
+    else:
+        texture.filter = FILTERS[filter]
+
+
+def _setup(
+    texture: moderngl.Texture | moderngl.Texture3D, filter: str, wrap: str, mipmap: bool = False
+) -> None:
     if wrap not in WRAPS:
         raise InputError(f"unknown texture wrap {wrap!r}", hint="use " + ", ".join(WRAPS))
-    if filter == TextureFilter.MIPMAP:
-        texture.build_mipmaps()
-    texture.filter = FILTERS[filter]
+    _set_filter(texture, filter, mipmap)
     repeat = wrap != "clamp"
     texture.repeat_x = texture.repeat_y = repeat
     if isinstance(texture, moderngl.Texture3D):
         texture.repeat_z = repeat
+    if wrap == "mirror":  # moderngl knows repeat and clamp only: set it in GL
+        target = _GL_TEXTURE_3D if isinstance(texture, moderngl.Texture3D) else _GL_TEXTURE_2D
+        texture.use(location=0)  # moderngl binds again before it touches a texture
+        parameter = _gl_function("glTexParameteri")
+        for axis in (_GL_TEXTURE_WRAP_S, _GL_TEXTURE_WRAP_T, _GL_TEXTURE_WRAP_R):
+            parameter(target, axis, _GL_MIRRORED_REPEAT)
 
 
 def texture_2d(
-    array: np.ndarray, *, filter: str = "linear", wrap: str = "repeat", place: str = "texture"
+    array: np.ndarray,
+    *,
+    filter: str = "linear",
+    wrap: str = "repeat",
+    place: str = "texture",
+    mipmap: bool = False,
+    flip: str = "none",
 ) -> moderngl.Texture:
-    """A float texture from an (H, W[, C]) array whose row 0 is the top of the image."""
+    """A float texture from an (H, W[, C]) array whose row 0 is the top of the image.
+
+    The rows are uploaded bottom first, so ``texture(t, uv)`` with v up shows the image
+    upright; ``flip`` (``x``, ``y``, ``xy``) mirrors it further (``y``: row 0 at v = 0).
+    """
     data = _as_float(array, place)
     if data.ndim == 2:
         data = data[:, :, None]
@@ -101,9 +152,13 @@ def texture_2d(
     height, width, components = data.shape
     check_texture_size((width, height), place)
     # GL's first row is the bottom one: flip so texture(uv) with v up shows the image upright.
-    flipped = np.ascontiguousarray(data[::-1])
+    if "y" not in flip:
+        data = data[::-1]
+    if "x" in flip:
+        data = data[:, ::-1]
+    flipped = np.ascontiguousarray(data)
     texture = get_context().texture((width, height), components, flipped.tobytes(), dtype="f4")
-    _setup(texture, filter, wrap)
+    _setup(texture, filter, wrap, mipmap)
     return texture
 
 
@@ -120,7 +175,12 @@ def data_texture(array: np.ndarray) -> moderngl.Texture:
 
 
 def texture_3d(
-    array: np.ndarray, *, filter: str = "linear", wrap: str = "repeat", place: str = "texture"
+    array: np.ndarray,
+    *,
+    filter: str = "linear",
+    wrap: str = "repeat",
+    place: str = "texture",
+    mipmap: bool = False,
 ) -> moderngl.Texture3D:
     """A 3D float texture from a (D, H, W[, C]) array."""
     data = _as_float(array, place)
@@ -135,12 +195,16 @@ def texture_3d(
     texture = get_context().texture3d(
         (width, height, depth), components, data.tobytes(), dtype="f4"
     )
-    _setup(texture, filter, wrap)
+    _setup(texture, filter, wrap, mipmap)
     return texture
 
 
 def texture_cube(
-    faces: Sequence[np.ndarray], *, filter: str = "linear", place: str = "texture"
+    faces: Sequence[np.ndarray],
+    *,
+    filter: str = "linear",
+    place: str = "texture",
+    mipmap: bool = False,
 ) -> moderngl.TextureCube:
     """A cube map from six square (S, S, C) arrays in GL order +x, -x, +y, -y, +z, -z."""
     if len(faces) != 6:
@@ -155,16 +219,19 @@ def texture_cube(
     # Cube map faces are stored with row 0 at the top in GL's cube-map convention.
     data = b"".join(np.ascontiguousarray(a).tobytes() for a in arrays)
     texture = get_context().texture_cube((shape[1], shape[0]), components, data, dtype="f4")
-    if filter not in FILTERS:
-        raise InputError(f"unknown texture filter {filter!r}", hint="use " + ", ".join(FILTERS))
-    if filter == TextureFilter.MIPMAP:
-        texture.build_mipmaps()
-    texture.filter = FILTERS[filter]
+    _set_filter(texture, filter, mipmap)
     return texture
 
 
 def cube_faces_from_equirect(panorama: np.ndarray, size: int | None = None) -> list[np.ndarray]:
-    """Resample an equirectangular (H, 2H, C) panorama into six cube faces (GL order)."""
+    """Resample an equirectangular (H, 2H, C) panorama into six cube faces (GL order).
+
+    The panorama's centre column looks along -z (the default camera's view), its right
+    quarter along +x, its top row straight up (+y): direction ``d`` reads the panorama at
+    ``u = atan2(d.x, -d.z) / 2pi + 0.5``, ``v = 0.5 - asin(d.y) / pi`` (v = 0 at its top
+    row), bilinearly, wrapping around in u. ``size`` (default: half the panorama's
+    height, at least 8) is the side of each face.
+    """
     pano = _as_float(panorama, "equirect")
     if pano.ndim == 2:
         pano = pano[:, :, None]
@@ -187,11 +254,17 @@ def cube_faces_from_equirect(panorama: np.ndarray, size: int | None = None) -> l
         norm = np.sqrt(x * x + y * y + z * z)
         lon = np.arctan2(x / norm, -z / norm)  # 0 at -z, the panorama's centre
         lat = np.arcsin(np.clip(y / norm, -1.0, 1.0))
-        u = (lon / (2 * np.pi) + 0.5) * width
-        v = (0.5 - lat / np.pi) * height
-        ui = np.clip(u.astype(int), 0, width - 1)
-        vi = np.clip(v.astype(int), 0, height - 1)
-        faces.append(pano[vi, ui])
+        # texel centres sit at half-integers: bilinear between the four around (u, v)
+        u = (lon / (2 * np.pi) + 0.5) * width - 0.5
+        v = np.clip((0.5 - lat / np.pi) * height - 0.5, 0.0, height - 1.0)
+        u0, v0 = np.floor(u), np.floor(v)
+        fu, fv = (u - u0)[..., None], (v - v0)[..., None]
+        left, right = u0.astype(int) % width, (u0.astype(int) + 1) % width  # wraps in u
+        top = v0.astype(int)
+        bottom = np.minimum(top + 1, height - 1)
+        upper = pano[top, left] * (1 - fu) + pano[top, right] * fu
+        lower = pano[bottom, left] * (1 - fu) + pano[bottom, right] * fu
+        faces.append((upper * (1 - fv) + lower * fv).astype(np.float32))
     return faces
 
 
@@ -209,19 +282,29 @@ def texture_for_sampler(
 ) -> moderngl.Texture | moderngl.Texture3D | moderngl.TextureCube:
     """The texture a sampler uniform of type ``glsl_type`` samples when given a file.
 
+    ``path`` may carry sampling options, ``FILE:wrap=clamp,filter=nearest,mipmap,flip=y``
+    (:func:`~shaderworks.uniform_values.split_sampler_value`); they override ``filter``
+    and ``wrap``.
+
     * ``sampler2D``: the image (or ``.npy``) as a 2D texture (:func:`texture_from_file`);
-    * ``samplerCube``: an equirectangular panorama image (twice as wide as tall) resampled
-      into six faces, or a ``.npy`` of shape (6, S, S[, C]) holding the faces in GL order
-      +x, -x, +y, -y, +z, -z (row 0 at the top of each face);
+    * ``samplerCube``: a folder of six face images (:func:`~shaderworks.io.images.
+      find_cube_faces` names the accepted namings: px/nx..., posx/negx...,
+      right/left/top/bottom/front/back...), an equirectangular panorama image (twice as
+      wide as tall, e.g. a ``.hdr``) resampled into six faces, or a ``.npy`` of shape
+      (6, S, S[, C]) holding the faces in GL order +x, -x, +y, -y, +z, -z (row 0 at the top
+      of each face);
     * ``sampler3D``: a ``.npy`` volume (D, H, W[, C]).
 
-    Cube maps and volumes are cached like 2D textures (until the file changes). Other
-    sampler types (integer, shadow, array, 1D, buffer samplers) cannot be fed from a file:
-    :class:`~shaderworks.errors.UniformError` says so. ``place`` names the uniform's
-    origin in messages (``--set``, a project key).
+    Cube maps and volumes are cached like 2D textures (until the file, or a face file,
+    changes). Other sampler types (integer, shadow, array, 1D, buffer samplers) cannot be
+    fed from a file: :class:`~shaderworks.errors.UniformError` says so. ``place`` names the
+    uniform's origin in messages (``--set``, a project key).
     """
     kind = _FILE_SAMPLERS.get(glsl_type)
-    file = Path(path)
+    name, options = split_sampler_value(os.fspath(path), place=place)
+    if options == SamplerOptions():
+        options = SamplerOptions(wrap=wrap, filter=filter)
+    file = Path(name)
     where = place or str(file)
     if kind is None:
         raise UniformError(
@@ -229,11 +312,12 @@ def texture_for_sampler(
             + ", ".join(_FILE_SAMPLERS)
             + " uniforms load files",
             place=where,
-            hint="declare the uniform as sampler2D (an image), samplerCube (a panorama) or "
-            "sampler3D (a .npy volume), or bind a texture made in Python",
+            hint="declare the uniform as sampler2D (an image), samplerCube (a panorama or a "
+            "folder of six faces) or sampler3D (a .npy volume), or bind a texture made in "
+            "Python",
         )
     if kind == "2d":
-        return texture_from_file(file, filter=filter, wrap=wrap)
+        return texture_from_file(file, options=options)
     if kind == "3d":
         if file.suffix.lower() != ".npy":
             raise InputError(
@@ -244,31 +328,69 @@ def texture_for_sampler(
             )
         return _cached_file_texture(
             file,
-            ("3d", filter, wrap),
+            ("3d", *_option_key(options)),
             lambda: texture_3d(
-                load_texture_volume(file), filter=filter, wrap=wrap, place=str(file)
+                load_texture_volume(file),
+                filter=options.filter,
+                wrap=options.wrap,
+                mipmap=options.mipmap,
+                place=str(file),
             ),
         )
+    if file.is_dir():
+        faces = find_cube_faces(file)  # the signature: each face file's time and size
+        return _cached_file_texture(
+            file,
+            ("cube-folder", *_option_key(options)),
+            lambda: texture_cube(
+                load_cube_folder(file),
+                filter=options.filter,
+                mipmap=options.mipmap,
+                place=str(file),
+            ),
+            signature=tuple(_stamp(face) for face in faces),
+        )
     return _cached_file_texture(
-        file, ("cube", filter), lambda: _cube_from_file(file, filter=filter)
+        file, ("cube", *_option_key(options)), lambda: _cube_from_file(file, options)
     )
 
 
-def _cube_from_file(file: Path, *, filter: str) -> moderngl.TextureCube:
+def _option_key(options: SamplerOptions) -> tuple[str, ...]:
+    """The options as a cache key (every field, so two settings never share a texture)."""
+    return (options.wrap, options.filter, str(options.mipmap), options.flip)
+
+
+def _stamp(file: Path) -> tuple[int, int]:
+    info = file.stat()
+    return (info.st_mtime_ns, info.st_size)
+
+
+def _cube_from_file(file: Path, options: SamplerOptions) -> moderngl.TextureCube:
     """A cube map from a (6, S, S[, C]) ``.npy`` of faces or from a panorama image."""
     if file.suffix.lower() == ".npy":
-        return texture_cube(list(load_cube_faces(file)), filter=filter, place=str(file))
+        return texture_cube(
+            list(load_cube_faces(file)),
+            filter=options.filter,
+            mipmap=options.mipmap,
+            place=str(file),
+        )
     panorama = load_texture_image(file)
     height, width = panorama.shape[:2]
     if abs(width - 2 * height) > max(1, 0.02 * width):
         warnings.warn(
             f"{file}: a samplerCube file is read as an equirectangular panorama, twice as "
-            f"wide as tall; this one is {width}x{height}, so the cube map is distorted",
+            f"wide as tall; this one is {width}x{height}, so the cube map is distorted (a "
+            "folder of six faces px/nx/py/ny/pz/nz is read as a cube map as it is)",
             stacklevel=3,
         )
     size = max(8, height // 2)
     check_texture_size((size, size), str(file), kind="cube")
-    return texture_cube(cube_faces_from_equirect(panorama, size), filter=filter, place=str(file))
+    return texture_cube(
+        cube_faces_from_equirect(panorama, size),
+        filter=options.filter,
+        mipmap=options.mipmap,
+        place=str(file),
+    )
 
 
 _FileTexture = moderngl.Texture | moderngl.Texture3D | moderngl.TextureCube
@@ -279,20 +401,24 @@ def _cached_file_texture(
     options: tuple[str, ...],
     build: Callable[[], _FileTexture],
     info: os.stat_result | None = None,
+    signature: tuple[object, ...] | None = None,
 ) -> _FileTexture:
     """``build()``, cached in the session's ``textures`` by path and options until the file's
-    modification time or size changes (the old version is then replaced)."""
-    try:
-        info = info or file.stat()
-    except OSError:
-        return build()  # the loader says what is wrong with the path
+    modification time or size changes (the old version is then replaced). ``signature``
+    replaces the file's time and size (a cube folder gives those of its face files)."""
+    if signature is None:
+        try:
+            info = info or file.stat()
+        except OSError:
+            return build()  # the loader says what is wrong with the path
+        signature = (info.st_mtime_ns, info.st_size)
     key = ("file", str(file.resolve()), *options)
     cache = session().textures
     hit = cache.get(key)
-    if hit is not None and hit[0] == (info.st_mtime_ns, info.st_size):
+    if hit is not None and hit[0] == signature:
         return hit[1]
     texture = build()
-    cache.put(key, ((info.st_mtime_ns, info.st_size), texture), _texture_nbytes(texture))
+    cache.put(key, (signature, texture), _texture_nbytes(texture))
     return texture
 
 
@@ -309,13 +435,21 @@ def _texture_nbytes(texture: _FileTexture) -> int:
 
 
 def texture_from_file(
-    path: str | os.PathLike[str], *, filter: str = "linear", wrap: str = "repeat"
+    path: str | os.PathLike[str],
+    *,
+    filter: str = "linear",
+    wrap: str = "repeat",
+    options: SamplerOptions | None = None,
 ) -> moderngl.Texture:
     """A 2D texture from an image or ``.npy`` file, cached until the file changes.
 
+    ``options`` (wrap, filter, mipmap, flip) replace ``filter`` and ``wrap`` when given.
     The session's ``textures`` cache keys it by resolved path and sampling options; a
     changed modification time or size loads the file again and replaces the old version.
     """
+    if options is None:
+        mipmap = filter == TextureFilter.MIPMAP
+        options = SamplerOptions(wrap=wrap, filter="linear" if mipmap else filter, mipmap=mipmap)
     file = Path(path)
     try:
         info = file.stat()
@@ -326,10 +460,18 @@ def texture_from_file(
             f"texture file {file} is not a regular file ({file_kind(info.st_mode)})",
             hint="give an image or .npy file",
         )
+    chosen = options
     texture = _cached_file_texture(
         file,
-        (filter, wrap),
-        lambda: texture_2d(load_texture_image(file), filter=filter, wrap=wrap, place=str(file)),
+        _option_key(chosen),
+        lambda: texture_2d(
+            load_texture_image(file),
+            filter=chosen.filter,
+            wrap=chosen.wrap,
+            mipmap=chosen.mipmap,
+            flip=chosen.flip,
+            place=str(file),
+        ),
         info,
     )
     assert isinstance(texture, moderngl.Texture)  # what the builder made

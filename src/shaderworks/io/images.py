@@ -4,21 +4,30 @@ Every loader returns ``float32`` data with row 0 at the **top** of the picture (
 order image files store rows in). OpenGL's texture origin is the bottom-left corner,
 so whoever uploads the data decides whether to flip; nothing here does.
 
-Values are linear numbers, not colour managed: 8-bit files are divided by 255, 16-bit
-greyscale files by 65535, EXR and ``.npy`` data are passed through unchanged.
+Values are the file's numbers, not colour managed: 8-bit files are divided by 255, 16-bit
+files by 65535, Radiance HDR, EXR and ``.npy`` data are passed through unchanged. An sRGB
+picture is therefore sampled with its sRGB-encoded values (what Shadertoy, glslViewer and
+a plain ``glTexImage2D`` of the bytes give); a shader that lights in linear space decodes
+them itself (``pow(c, vec3(2.2))``).
 
 Formats:
 
-* PNG, JPEG, BMP, TGA, TIFF, WebP, GIF (first frame): Pillow.
+* PNG, JPEG, BMP, TGA, TIFF, WebP, GIF (first frame): Pillow. 16-bit RGB, RGBA and
+  grey-alpha PNGs, which Pillow cuts to 8 bits, are decoded here at full precision
+  (:func:`read_png16`; Pillow still undoes the scanline filters).
+* Radiance HDR (``.hdr``, RGBE, flat or run-length encoded): :func:`read_radiance_hdr`.
 * EXR: the OpenEXR package; the first part, channels R, G, B, A (or Y, or one
   channel of any name).
 * ``.npy``: numeric arrays of shape (H, W) or (H, W, C); integers are converted to
   float without scaling.
+* A folder of six cube-map faces (:func:`load_cube_folder`), for ``samplerCube`` uniforms.
 
 Greyscale pictures (Pillow modes ``L``, ``LA``, ``I;16``, ``F``, ``1``; EXR channel ``Y``)
-come back as RGB (or RGBA) with the grey copied to R, G and B, so a shader sees them as
-every image viewer shows them and not as red. ``.npy`` data and single EXR channels of
-other names stay one channel: they are data, not pictures.
+come back as RGB (or RGBA) with the grey copied to R, G and B, so a shader samples
+(g, g, g, 1) (grey-alpha: (g, g, g, a)) as GL's old luminance formats, glslViewer and
+Shadertoy show it, and not (g, 0, 0, 1) as a one-channel GL texture would. Palette
+pictures (``P``) become RGB, or RGBA when they have a transparent entry. ``.npy`` data
+and single EXR channels of other names stay one channel: they are data, not pictures.
 
 Compressed pictures (Pillow formats and EXR) larger than :func:`max_image_pixels` are
 refused before they are decoded (a small file can declare a picture of gigabytes, a
@@ -30,9 +39,15 @@ environment variable ``SHADERWORKS_MAX_IMAGE_PIXELS`` raises it (a number of pix
 from __future__ import annotations
 
 import os
+import re
 import stat
+import struct
 import threading
+import warnings
+import zlib
+from collections.abc import Callable
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 from PIL import Image, UnidentifiedImageError
@@ -41,7 +56,7 @@ from shaderworks.errors import InputError
 from shaderworks.filekinds import file_kind
 
 PILLOW_SUFFIXES = (".png", ".jpg", ".jpeg", ".bmp", ".tga", ".tif", ".tiff", ".webp", ".gif")
-TEXTURE_SUFFIXES = (*PILLOW_SUFFIXES, ".exr", ".npy")
+TEXTURE_SUFFIXES = (*PILLOW_SUFFIXES, ".hdr", ".exr", ".npy")
 
 # EXR channel names in the order a texture wants them.
 _EXR_CHANNEL_ORDERS = (("R", "G", "B", "A"), ("R", "G", "B"), ("Y", "A"), ("Y",))
@@ -103,6 +118,8 @@ def load_texture_image(path: str | Path) -> np.ndarray:
     suffix = path.suffix.lower()
     if suffix == ".exr":
         data = read_exr(path)
+    elif suffix == ".hdr":
+        data = read_radiance_hdr(path)
     elif suffix == ".npy":
         data = _load_npy(path)
         if data.ndim == 2:
@@ -175,6 +192,240 @@ def load_cube_faces(path: str | Path) -> np.ndarray:
         )
     _check_channels(data, path)
     return np.ascontiguousarray(data, dtype=np.float32)
+
+
+# How folders of six cube faces name them, each in GL order +x, -x, +y, -y, +z, -z.
+# px/nx: three.js, Babylon.js and Filament's cmgen; posx/negx: Humus's cube maps;
+# right/left/top/bottom/front/back: LearnOpenGL's skybox (front = +z); up/down: Unity's
+# six-sided skybox; +x/-x: this project's own face names.
+CUBE_FACE_NAMINGS: tuple[tuple[str, ...], ...] = (
+    ("px", "nx", "py", "ny", "pz", "nz"),
+    ("posx", "negx", "posy", "negy", "posz", "negz"),
+    ("right", "left", "top", "bottom", "front", "back"),
+    ("right", "left", "up", "down", "front", "back"),
+    ("+x", "-x", "+y", "-y", "+z", "-z"),
+)
+_FACE_SEPARATORS = "_-. "
+
+
+def _face_of(stem: str, word: str) -> bool:
+    """True when a file stem names the face ``word``: ``px``, ``sky_px``, ``Sky-PX``."""
+    stem = stem.lower()
+    return stem == word or any(stem.endswith(sep + word) for sep in _FACE_SEPARATORS)
+
+
+def find_cube_faces(folder: str | Path) -> list[Path]:
+    """The six face files of a cube-map folder, in GL order +x, -x, +y, -y, +z, -z.
+
+    Accepts the namings of :data:`CUBE_FACE_NAMINGS` (case-insensitive, with or without a
+    common prefix such as ``sky_``), in any image format :func:`load_texture_image` reads.
+    Raises :class:`InputError` when no naming has all six faces, or a face has two files.
+    """
+    folder = Path(folder)
+    try:
+        files = sorted(
+            f for f in folder.iterdir() if f.suffix.lower() in TEXTURE_SUFFIXES and f.is_file()
+        )
+    except OSError as exc:
+        raise InputError(f"cannot list the folder: {exc.strerror}", place=str(folder)) from None
+    best: tuple[int, tuple[str, ...]] = (-1, CUBE_FACE_NAMINGS[0])
+    for naming in CUBE_FACE_NAMINGS:
+        matches = [[f for f in files if _face_of(f.stem, word)] for word in naming]
+        for word, found in zip(naming, matches, strict=True):
+            if len(found) > 1:
+                raise InputError(
+                    f"two files name the cube face {word!r}: " + ", ".join(f.name for f in found),
+                    place=str(folder),
+                    hint="keep one file per face in the folder",
+                )
+        if all(matches):
+            return [found[0] for found in matches]
+        count = sum(1 for found in matches if found)
+        if count > best[0]:
+            best = (count, naming)
+    count, naming = best
+    missing = [w for w in naming if not any(_face_of(f.stem, w) for f in files)]
+    namings = "; ".join("/".join(n) for n in CUBE_FACE_NAMINGS)
+    shown = ", ".join(f.name for f in files[:8]) + (", ..." if len(files) > 8 else "")
+    raise InputError(
+        "the folder does not hold six cube-map faces"
+        + (f": faces {', '.join(missing)} are missing" if count > 0 else "")
+        + (f" (image files found: {shown})" if files else " (no image files in it)"),
+        place=str(folder),
+        hint=f"name the faces (in GL order +x, -x, +y, -y, +z, -z) one of: {namings}; "
+        "e.g. px.png, nx.png, py.png, ny.png, pz.png, nz.png",
+    )
+
+
+def load_cube_folder(folder: str | Path) -> list[np.ndarray]:
+    """The six faces of a cube-map folder (:func:`find_cube_faces`) as float32 arrays.
+
+    Each is ``(S, S, C)`` with row 0 at the top of the face as seen from inside the cube
+    (how cube-map faces are drawn and stored: uploaded as they are, not flipped).
+    """
+    faces = find_cube_faces(folder)
+    arrays = [load_texture_image(face) for face in faces]
+    first = arrays[0].shape
+    for face, array in zip(faces, arrays, strict=True):
+        if array.shape[0] != array.shape[1] or array.shape[:2] != first[:2]:
+            raise InputError(
+                f"cube faces must be square and all of one size: {faces[0].name} is "
+                f"{first[1]}x{first[0]}, {face.name} is {array.shape[1]}x{array.shape[0]}",
+                place=str(face),
+                hint="give six square images of the same size",
+            )
+    channels = max(a.shape[2] for a in arrays)
+    return [_pad_channels(a, channels) for a in arrays]
+
+
+def _pad_channels(data: np.ndarray, channels: int) -> np.ndarray:
+    """Grow an (H, W, C) array to ``channels`` (RGB -> RGBA with alpha 1) for mixed faces."""
+    if data.shape[2] >= channels:
+        return data
+    if data.shape[2] == 3 and channels == 4:
+        return np.concatenate([data, np.ones_like(data[:, :, :1])], axis=2)
+    pad = np.zeros((*data.shape[:2], channels - data.shape[2]), dtype=data.dtype)
+    return np.concatenate([data, pad], axis=2)
+
+
+_HDR_RESOLUTION = re.compile(rb"([-+])([XY]) (\d+) ([-+])([XY]) (\d+)")
+
+
+def read_radiance_hdr(path: str | Path) -> np.ndarray:
+    """Read a Radiance ``.hdr`` (RGBE) picture as float32 ``(H, W, 3)``, row 0 at the top.
+
+    Flat and run-length encoded scanlines; every orientation of the resolution line
+    (``-Y H +X W`` is the usual one). A texel is ``mantissa * 2**(exponent - 136)`` (as
+    stb_image and most loaders decode it); the header's ``EXPOSURE`` is not applied.
+    XYZE files and the old (pre-1991) run-length encoding are refused.
+    """
+    path = _existing_file(path)
+    try:
+        raw = path.read_bytes()
+    except OSError as exc:
+        raise InputError(f"cannot read: {exc.strerror}", place=str(path)) from None
+
+    def bad(what: str) -> InputError:
+        return InputError(
+            f"cannot read as a Radiance HDR file: {what}",
+            place=str(path),
+            hint="check that the file is a complete .hdr (RGBE) picture",
+        )
+
+    if not raw.startswith((b"#?RADIANCE", b"#?RGBE")):
+        raise bad("it does not start with #?RADIANCE")
+    end = raw.find(b"\n\n")
+    if end < 0:
+        raise bad("no blank line ends the header")
+    header = raw[:end].split(b"\n")
+    for entry in header:
+        if entry.startswith(b"FORMAT=") and entry.strip() != b"FORMAT=32-bit_rle_rgbe":
+            raise bad(f"{entry.decode('ascii', 'replace')} is not RGBE")
+    eol = raw.find(b"\n", end + 2)
+    match = _HDR_RESOLUTION.fullmatch(raw[end + 2 : eol].strip()) if eol > 0 else None
+    if match is None or match.group(2) == match.group(5):
+        raise bad("no resolution line such as -Y 512 +X 1024")
+    sign1, axis1, n1, sign2, _axis2, n2 = match.groups()
+    lines, length = int(n1), int(n2)  # `lines` scanlines of `length` pixels
+    check_image_pixels(length if axis1 == b"Y" else lines, lines if axis1 == b"Y" else length, path)
+    data = memoryview(raw)[eol + 1 :]
+    rgbe = np.empty((lines, length, 4), dtype=np.uint8)
+    offset = 0
+    for line in range(lines):
+        head = bytes(data[offset : offset + 4])
+        if 8 <= length < 32768 and len(head) == 4 and head[0] == 2 and head[1] == 2:
+            if (head[2] << 8 | head[3]) != length:
+                raise bad(f"scanline {line} says it has {head[2] << 8 | head[3]} pixels")
+            offset = _hdr_rle_scanline(data, offset + 4, rgbe[line], bad)
+        else:
+            if len(data) < offset + length * 4:
+                raise bad(f"the file ends in scanline {line} of {lines}")
+            rgbe[line] = np.frombuffer(data, np.uint8, length * 4, offset).reshape(length, 4)
+            offset += length * 4
+    exponent = rgbe[:, :, 3:].astype(np.int32)
+    scale = np.where(exponent > 0, np.ldexp(1.0, exponent - 136), 0.0)
+    picture = (rgbe[:, :, :3] * scale).astype(np.float32)
+    if axis1 == b"X":  # scanlines are columns
+        picture = picture.transpose(1, 0, 2)
+        sign_y, sign_x = sign2, sign1
+    else:
+        sign_y, sign_x = sign1, sign2
+    if sign_y == b"+":  # +Y: bottom row first
+        picture = picture[::-1]
+    if sign_x == b"-":
+        picture = picture[:, ::-1]
+    return np.ascontiguousarray(picture)
+
+
+def _hdr_rle_scanline(
+    data: memoryview, offset: int, out: np.ndarray, bad: Callable[[str], InputError]
+) -> int:
+    """Decode one run-length encoded RGBE scanline (four runs of channels) into ``out``."""
+    length = out.shape[0]
+    for channel in range(4):
+        x = 0
+        while x < length:
+            if offset >= len(data):
+                raise bad("the file ends inside a scanline")
+            count = data[offset]
+            if count > 128:  # a run of one value
+                count -= 128
+                if x + count > length or offset + 1 >= len(data):
+                    raise bad("a run goes past the end of its scanline")
+                out[x : x + count, channel] = data[offset + 1]
+                offset += 2
+            else:  # `count` literal values
+                if count == 0 or x + count > length or offset + 1 + count > len(data):
+                    raise bad("a run goes past the end of its scanline")
+                out[x : x + count, channel] = np.frombuffer(data, np.uint8, count, offset + 1)
+                offset += 1 + count
+            x += count
+    return offset
+
+
+# PNG raw modes of Pillow's 16-bit colour pictures (it would cut them to 8 bits) and the
+# bytes per pixel of each.
+_PNG16_RAWMODES = {"RGB;16B": 6, "RGBA;16B": 8, "LA;16B": 4}
+
+
+def read_png16(path: Path, channels: int) -> np.ndarray:
+    """The pixels of a non-interlaced 16-bit PNG with ``channels`` colour channels (2, 3
+    or 4), as float32 in 0..1, at full precision.
+
+    The scanline filters work byte by byte on the byte ``bpp`` places back, so each of the
+    ``bpp`` byte lanes of a pixel is an 8-bit grey picture with the same filters: Pillow
+    unfilters each lane, and the lanes are put back together here.
+    """
+    raw = path.read_bytes()
+    pos, chunks = 8, []
+    width = height = 0
+    while pos + 8 <= len(raw):
+        size, kind = struct.unpack(">I4s", raw[pos : pos + 8])
+        if kind == b"IHDR":
+            width, height = struct.unpack(">II", raw[pos + 8 : pos + 16])
+        elif kind == b"IDAT":
+            chunks.append(raw[pos + 8 : pos + 8 + size])
+        elif kind == b"IEND":
+            break
+        pos += 12 + size
+    bpp = 2 * channels
+    stride = 1 + width * bpp
+    try:
+        filtered = zlib.decompressobj().decompress(b"".join(chunks), stride * height)
+    except zlib.error as exc:
+        raise OSError(f"broken PNG data: {exc}") from None
+    if len(filtered) < stride * height:
+        raise OSError("the PNG data ends early (truncated file)")
+    rows = np.frombuffer(filtered, np.uint8, stride * height).reshape(height, stride)
+    lanes = np.empty((height, width, bpp), dtype=np.uint8)
+    for lane in range(bpp):
+        plain = np.concatenate([rows[:, :1], rows[:, 1 + lane :: bpp]], axis=1)
+        picture = Image.frombytes(
+            "L", (width, height), zlib.compress(plain.tobytes(), 0), "zip", "L"
+        )
+        lanes[:, :, lane] = np.asarray(picture)
+    values = lanes.view(">u2").reshape(height, width, channels)
+    return values.astype(np.float32) / 65535.0
 
 
 def read_exr(path: str | Path) -> np.ndarray:
@@ -278,6 +529,9 @@ def _read_pillow(path: Path) -> np.ndarray:
             try:
                 with Image.open(path) as im:  # reads the header only
                     check_image_pixels(im.width, im.height, path)
+                    wide = _png16_channels(im)
+                    if wide:
+                        return _grey_to_rgb(read_png16(path, wide))
                     im.load()
                     return _pillow_to_float(im)
             finally:
@@ -293,6 +547,24 @@ def _read_pillow(path: Path) -> np.ndarray:
         raise InputError(
             "not enough memory to decode the image", place=str(path), hint="scale it down"
         ) from None
+
+
+def _png16_channels(im: Image.Image) -> int:
+    """The channel count of a 16-bit colour (or grey-alpha) PNG that Pillow would cut to 8
+    bits, else 0. An interlaced one is left to Pillow (8 bits), with a warning."""
+    tile: list[Any] = getattr(im, "tile", [])  # an ImageFile's, read from the header
+    if im.format != "PNG" or len(tile) != 1:
+        return 0
+    args = tile[0][3]  # the raw mode (a string, or a tuple starting with it)
+    bpp = _PNG16_RAWMODES.get(str(args if isinstance(args, str) else args[0]), 0)
+    if bpp and im.info.get("interlace"):
+        warnings.warn(
+            f"{getattr(im, 'filename', 'a PNG')}: an interlaced 16-bit PNG is read with 8 "
+            "bits per channel; save it without interlacing for full precision",
+            stacklevel=5,
+        )
+        return 0
+    return bpp // 2
 
 
 def _pillow_to_float(im: Image.Image) -> np.ndarray:
