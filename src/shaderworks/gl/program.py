@@ -22,7 +22,7 @@ from shaderworks.filekinds import recently_modified
 from shaderworks.gl.context import get_context
 from shaderworks.gl.gltypes import glsl_type_name
 from shaderworks.gl.session import session
-from shaderworks.glsl import legacy
+from shaderworks.glsl import legacy, shadertoy
 from shaderworks.glsl.annotations import UniformControl, uniform_controls
 from shaderworks.glsl.declarations import UniformDeclaration, declared_uniforms
 from shaderworks.glsl.diagnostics import (
@@ -33,7 +33,7 @@ from shaderworks.glsl.diagnostics import (
     parse_log,
 )
 from shaderworks.glsl.limits import check_compile_limits
-from shaderworks.glsl.preprocessor import active_code
+from shaderworks.glsl.preprocessor import active_code, version_of
 from shaderworks.glsl.source import (
     LineOrigin,
     Preprocessed,
@@ -44,6 +44,7 @@ from shaderworks.glsl.source import (
     preprocess,
     stages_in,
 )
+from shaderworks.glsl.tokens import scan
 from shaderworks.vocabulary import STAGES
 
 T = TypeVar("T")
@@ -55,8 +56,21 @@ _MODERNGL_STAGE = {
 }
 
 
-def fullscreen_vertex_source() -> ShaderSource:
-    """The vertex shader used when a pass gives only a fragment shader."""
+def fullscreen_vertex_source(
+    version: int | None = None, profile: str | None = None
+) -> ShaderSource:
+    """The vertex shader used when a pass gives only a fragment shader.
+
+    OpenGL links a GLSL ES stage only with stages of the same ``#version``: for a fragment
+    shader of ``#version 300 es``, ``310 es`` or ``320 es`` it is ``fullscreen_es.vert`` with
+    that version line. Every other fragment shader (``#version 100`` and legacy GLSL are
+    up-converted to core) gets ``fullscreen.vert``, ``#version 330 core``.
+    """
+    if profile == "es" and version is not None and version >= 300:
+        path = library_root() / "pipeline" / "fullscreen_es.vert"
+        text = path.read_text(encoding="utf-8")
+        _, rest = text.split("\n", 1)
+        return ShaderSource(text=f"#version {version} es\n{rest}", name="<fullscreen_es.vert>")
     path = library_root() / "pipeline" / "fullscreen.vert"
     return ShaderSource(text=path.read_text(encoding="utf-8"), name="<fullscreen.vert>")
 
@@ -278,20 +292,26 @@ def prepare_stages(
             "no fragment shader given",
             hint="pass --fragment (a fragment shader alone draws a fullscreen quad)",
         )
-    if "vertex" not in given:
-        given["vertex"] = fullscreen_vertex_source()
-
     defines = dict(request.defines)
-    pre = {
-        stage: preprocess(
+
+    def run_preprocessor(stage: Stage, src: ShaderSource) -> Preprocessed:
+        return preprocess(
             src,
             stage=stage,
             defines=defines,
             project_root=request.project_root,
             extensions=extensions,
         )
-        for stage, src in given.items()
-    }
+
+    pre = {stage: run_preprocessor(stage, src) for stage, src in given.items()}
+    if "fragment" in pre and shadertoy.needs_wrapper(pre["fragment"].text):
+        pre["fragment"] = shadertoy.wrap(pre["fragment"])
+    if "vertex" not in given:
+        fragment = pre.get("fragment")
+        given["vertex"] = fullscreen_vertex_source(
+            fragment.version if fragment else None, fragment.profile if fragment else None
+        )
+        pre["vertex"] = run_preprocessor("vertex", given["vertex"])
     if files is not None:
         for stage, src in given.items():
             if src.path is not None:
@@ -335,8 +355,10 @@ def prepare_stages(
                 place=given["geometry"].name,
                 hint="drop the option, or change the layout in the shader",
             )
+    _check_versions(converted, pre, given)
     stages: dict[Stage, StageSource] = {}
     for stage, conv in converted.items():
+        legacy.warn_notes(conv, pre[stage].origin, given[stage].name)  # e.g. max_vertices
         renamed.update(conv.renamed)
         origins = pre[stage].line_map
         line_map = [origins[i] if i is not None and i < len(origins) else None for i in conv.origin]
@@ -344,6 +366,60 @@ def prepare_stages(
             stage, conv.text, line_map, given[stage].name, dict(conv.renamed)
         )
     return stages
+
+
+def _version_line(text: str) -> tuple[int, str | None]:
+    """(number, profile) of a stage's ``#version`` as compiled (110 without one)."""
+    version, profile, _ = version_of(scan(text))
+    return (version or 110, profile)
+
+
+def _describe_version(version: tuple[int, str | None], before: Preprocessed) -> str:
+    number, profile = version
+    shown = f"#version {number}" + (f" {profile}" if profile else "")
+    if (before.version, before.profile) != (number, profile) and profile != "es":
+        was = f"#version {before.version}" if before.version else "no #version (GLSL 1.10)"
+        if before.profile:
+            was += f" {before.profile}"
+        return f"{shown} (up-converted from {was})"
+    return shown
+
+
+def _check_versions(
+    converted: Mapping[Stage, legacy.ConvertedStage],
+    pre: Mapping[Stage, Preprocessed],
+    given: Mapping[Stage, ShaderSource],
+) -> None:
+    """Refuse a program that mixes a GLSL ES stage with stages of another version.
+
+    OpenGL links ES stages only with stages of the very same ``#version``; the driver says
+    only "all shaders must use same shading language version". Name both versions instead.
+    """
+    versions = {stage: _version_line(conv.text) for stage, conv in converted.items()}
+    if not any(profile == "es" or number == 100 for number, profile in versions.values()):
+        return
+    if len(set(versions.values())) <= 1:
+        return
+    parts = [
+        f"the {stage} shader {given[stage].name} is "
+        + _describe_version(versions[stage], pre[stage])
+        for stage in versions
+    ]
+    es_stage = next(s for s, (n, p) in versions.items() if p == "es" or n == 100)
+    number, profile = versions[es_stage]
+    wanted = f"#version {number}" + (f" {profile}" if profile else "")
+    generated = [s for s in given.values() if s.name.startswith("<fullscreen")]
+    hint = f"write {wanted} as the first line of every stage"
+    if not generated and "fragment" in given and es_stage == "fragment":
+        hint += (
+            ", or, for a fullscreen pass, give the fragment shader alone (shaderworks adds a "
+            "fullscreen vertex shader of its version)"
+        )
+    raise GLSLError(
+        "GLSL ES stages link only with stages of the same #version: " + "; ".join(parts),
+        place=given[es_stage].name,
+        hint=hint,
+    )
 
 
 _LAYOUT_OUT = re.compile(r"layout\s*\(([^)]*)\)\s*out\s*;")
