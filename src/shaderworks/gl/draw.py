@@ -12,6 +12,7 @@ import moderngl
 import numpy as np
 
 from shaderworks.errors import InputError, MeshError, UniformError, did_you_mean
+from shaderworks.gl.blocks import feed_uniform_blocks
 from shaderworks.gl.context import get_context
 from shaderworks.gl.gltypes import is_sampler
 from shaderworks.gl.program import CompiledProgram, UniformInfo
@@ -36,7 +37,7 @@ from shaderworks.vocabulary import (
 
 MODES: Mapping[str, int] = GL_MODES  # primitive name -> GL mode, from the one vocabulary
 
-# Which mesh array an attribute name reads; unknown names fall back to their location.
+# Which mesh array an attribute name reads (see _attribute_array for the matching rules).
 ATTRIBUTE_ALIASES: dict[str, tuple[str, ...]] = {
     "positions": (
         "vPosition",
@@ -79,6 +80,22 @@ ATTRIBUTE_ALIASES: dict[str, tuple[str, ...]] = {
 }
 LOCATION_CONVENTION = {0: "positions", 1: "normals", 2: "uvs", 3: "tangents", 4: "colors"}
 _NAME_TO_ARRAY = {alias: array for array, names in ATTRIBUTE_ALIASES.items() for alias in names}
+# The words tutorials and engines build attribute names from (LearnOpenGL aPos/aTexCoords,
+# opengl-tutorial vertexPosition_modelspace/vertexUV, three.js position/uv, glslViewer
+# a_position/a_texcoord, in_Position/in_Color, MDN aVertexPosition/aTextureCoord), lower case.
+ATTRIBUTE_WORDS: dict[str, tuple[str, ...]] = {
+    "positions": ("position", "pos", "vertex", "vert"),
+    "normals": ("normal", "norm", "nrm"),
+    "uvs": ("texcoord", "texturecoord", "texturecoordinate", "uv", "tex", "multitexcoord"),
+    "tangents": ("tangent",),
+    "colors": ("color", "colour", "col"),
+}
+_WORD_TO_ARRAY = {word: array for array, words in ATTRIBUTE_WORDS.items() for word in words}
+_LOWER_TO_ARRAY = {alias.lower(): array for alias, array in _NAME_TO_ARRAY.items()}
+# Peeled off a lower-cased name (underscores dropped) before looking its word up: a prefix
+# or two (a + vertex + position), then a space suffix, a set number and a plural s.
+_ATTRIBUTE_PREFIXES = ("attribute", "attrib", "attr", "vertex", "vtx", "in", "a", "v")
+_ATTRIBUTE_SUFFIXES = ("modelspace", "objectspace", "worldspace", "os", "ms")
 _ARRAY_FORMATS = {"positions": "3f", "normals": "3f", "uvs": "2f", "tangents": "4f", "colors": "4f"}
 
 
@@ -180,9 +197,53 @@ def mesh_buffers(mesh: Mesh) -> MeshBuffers:
     return entry
 
 
-def _attribute_source(name: str, attribute: moderngl.Attribute) -> str:
+def _attribute_word(word: str, prefixes: int = 2) -> str | None:
+    """The array a peeled lower-case name means: the word itself, or with one prefix gone."""
+    for end in ("", *_ATTRIBUTE_SUFFIXES):
+        if not word.endswith(end):
+            continue
+        stem = word[: len(word) - len(end)] if end else word
+        stem = stem.removesuffix("0")  # uv0, texcoord0: the first set
+        for candidate in (stem, stem.removesuffix("s")):  # aTexCoords, normals
+            if candidate in _WORD_TO_ARRAY:
+                return _WORD_TO_ARRAY[candidate]
+    if prefixes:
+        for prefix in _ATTRIBUTE_PREFIXES:
+            if word.startswith(prefix) and len(word) > len(prefix):
+                found = _attribute_word(word[len(prefix) :], prefixes - 1)
+                if found is not None:
+                    return found
+    return None
+
+
+def attribute_array(name: str) -> str | None:
+    """The mesh array a vertex attribute called ``name`` reads, or None (go by location).
+
+    The first rule that answers wins, so a name shaderworks already knew keeps its meaning:
+    1. the exact name in :data:`ATTRIBUTE_ALIASES` (``pos``, ``vTexCoord``, ``sw_Color``);
+    2. the same name in any case (``IN_POSITION``, ``A_Normal``);
+    3. its word once decorations are peeled off, in any case with underscores dropped:
+       up to two prefixes of ``a``/``in``/``v``/``attr``/``vertex``, then a space suffix
+       (``_modelspace``), a trailing ``0`` and a plural ``s``: ``aTexCoords``,
+       ``vertexPosition_modelspace``, ``aVertexColor``, ``a_uv0``. The word left must be
+       one of :data:`ATTRIBUTE_WORDS` exactly (no substrings: ``aOffset``,
+       ``instancePos2`` and ``aBitangent`` mean nothing and go by location).
+    No lower-case name of the table and no word belongs to two arrays (a test checks), so
+    the case-insensitive rules cannot disagree with each other.
+    """
     if name in _NAME_TO_ARRAY:
         return _NAME_TO_ARRAY[name]
+    lower = name.lower()
+    if lower in _LOWER_TO_ARRAY:
+        return _LOWER_TO_ARRAY[lower]
+    word = lower.replace("_", "")
+    return _attribute_word(word) if word else None
+
+
+def _attribute_source(name: str, attribute: moderngl.Attribute) -> str:
+    array = attribute_array(name)
+    if array is not None:
+        return array
     if attribute.location in LOCATION_CONVENTION:
         return LOCATION_CONVENTION[attribute.location]
     known = ", ".join(names[0] for names in ATTRIBUTE_ALIASES.values())
@@ -455,6 +516,7 @@ def apply_uniforms(
             if fed_type != info.glsl_type:
                 value = fit_builtin(name, value, fed_type, info.glsl_type)
             _upload(info.member, info.glsl_type, value)
+        feed_uniform_blocks(compiled, matrices)  # layout(std140) uniform Matrices { ... }
     unit = 0
     for name in sorted(active):
         info = active[name]

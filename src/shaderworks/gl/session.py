@@ -231,6 +231,10 @@ class GLSession:
         self.targets: BoundedCache[tuple[Any, int], Any] = BoundedCache(
             "free-targets", max_items=16, max_bytes=512 * MiB
         )
+        # id of a program -> its uniform blocks' feeding plan and buffers (gl/blocks.py)
+        self.uniform_blocks: BoundedCache[int, Any] = BoundedCache(
+            "uniform-blocks", max_items=256, max_bytes=64 * MiB
+        )
 
     # -- the context and its thread -------------------------------------------------------
 
@@ -384,6 +388,7 @@ class GLSession:
             self.vertex_arrays,
             self.textures,
             self.targets,
+            self.uniform_blocks,
         )
 
     def stats(self) -> dict[str, CacheStats]:
@@ -400,6 +405,7 @@ class GLSession:
         # vertex arrays hold their program: let them go with it
         program_id = id(compiled.program)
         self.vertex_arrays.discard_where(lambda k: k[0] == program_id)
+        self.uniform_blocks.pop(program_id)
 
     def forget_mesh(self, key: int) -> None:
         """Drop the GPU copies of the mesh ``id`` ``key`` and its vertex arrays (it died)."""
