@@ -7,13 +7,14 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING, cast
 
-from shaderworks.cli.main import parse_defines, parse_sets
+from shaderworks.cli.main import channel_values, parse_defines, parse_sets, uniform_values
 from shaderworks.errors import InputError
 from shaderworks.progress import progress_bar
 
 if TYPE_CHECKING:
     import numpy as np
 
+    from shaderworks.gl.program import CompiledProgram
     from shaderworks.scene.camera import Camera
     from shaderworks.vocabulary import StageName
 
@@ -68,7 +69,7 @@ def _draw_from_args(args: argparse.Namespace):  # noqa: ANN202
         shader=args.shader,
         mesh=args.mesh,
         size=args.size or DEFAULT_SIZE,
-        uniforms=parse_sets(args.sets),
+        uniforms=uniform_values(args),
         defines=parse_defines(args.defines),
         primitive=args.primitive,
         camera=args.camera,
@@ -153,6 +154,7 @@ def _refuse_output_over_inputs(output: Path, args: argparse.Namespace) -> None:
         if value
     ]
     inputs += [(f"--set {name}", value) for name, value in parse_sets(args.sets).items()]
+    inputs += [(f"--channel{name[8:]}", value) for name, value in channel_values(args).items()]
     if args.project:
         project = Path(args.project)
         inputs.append(
@@ -186,7 +188,7 @@ def cmd_render(args: argparse.Namespace) -> int:
         runner = ProjectRunner.open(
             args.project,
             size=args.size,
-            uniforms=parse_sets(args.sets),
+            uniforms=uniform_values(args),
             defines=parse_defines(args.defines),
             camera=args.camera,
             turntable=args.turntable or None,
@@ -262,10 +264,35 @@ def cmd_check(args: argparse.Namespace) -> int:
     check_geometry_input(compiled, args.primitive)  # render would draw nothing: say so now
     stages = ", ".join(compiled.stages)
     uniforms = ", ".join(f"{u.glsl_type} {n}" for n, u in sorted(compiled.uniforms.items()))
+    channels = _check_channels(compiled, args)
     print(f"ok: {stages} compiled and linked")
     if uniforms:
         print(f"active uniforms: {uniforms}")
+    for line in channels:
+        print(line)
     return 0
+
+
+def _check_channels(compiled: CompiledProgram, args: argparse.Namespace) -> list[str]:
+    """check --channelN FILE: the shader samples iChannelN and the file loads as its texture;
+    one line per channel to print."""
+    from shaderworks.errors import UniformError
+    from shaderworks.gl.gltypes import is_sampler
+    from shaderworks.gl.textures import texture_for_sampler
+
+    lines: list[str] = []
+    for name, path in channel_values(args).items():
+        flag = f"--channel{name[8:]}"
+        info = compiled.uniforms.get(name)
+        if info is None or not is_sampler(info.glsl_type):
+            raise UniformError(
+                f"{flag} {path}: the shader has no active sampler {name}",
+                place=flag,
+                hint=f"sample {name} in the shader (texture({name}, uv)), or drop {flag}",
+            )
+        texture = texture_for_sampler(path, info.glsl_type, place=flag)
+        lines.append(f"{name}: {path} ({'x'.join(str(n) for n in texture.size)})")
+    return lines
 
 
 def cmd_doctor(args: argparse.Namespace) -> int:

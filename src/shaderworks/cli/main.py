@@ -286,6 +286,44 @@ def parse_sets(items: Sequence[str]) -> dict[str, str]:
     return values
 
 
+#: Shadertoy's texture inputs: --channel0 FILE ... --channel3 FILE set sampler iChannel0..3.
+CHANNELS = 4
+
+
+def _add_channel_options(parser: argparse.ArgumentParser) -> None:
+    group = parser.add_argument_group("Shadertoy channels (the same as --set iChannelN=FILE)")
+    for i in range(CHANNELS):
+        group.add_argument(
+            f"--channel{i}",
+            metavar="FILE",
+            help=f"an image for sampler iChannel{i}",
+        )
+
+
+def channel_values(args: argparse.Namespace) -> dict[str, str]:
+    """``{"iChannel0": FILE, ...}`` from the --channelN options given."""
+    values: dict[str, str] = {}
+    for i in range(CHANNELS):
+        value = getattr(args, f"channel{i}", None)
+        if value is not None:
+            values[f"iChannel{i}"] = value
+    return values
+
+
+def uniform_values(args: argparse.Namespace) -> dict[str, str]:
+    """The --set values with the --channelN files added (each uniform given once)."""
+    values = parse_sets(getattr(args, "sets", []))
+    for name, value in channel_values(args).items():
+        flag = f"--channel{name[len('iChannel') :]}"
+        if name in values and values[name] != value:
+            raise InputError(
+                f"{flag} {value!r} and --set {name}={values[name]!r} both give {name}",
+                hint=f"give {name} once: {flag} FILE is the same as --set {name}=FILE",
+            )
+        values[name] = value
+    return values
+
+
 def parse_primitive(text: str) -> str:
     """A draw primitive, any case; unknown names get a did-you-mean (argparse has none)."""
     from shaderworks.scene.primitives import check_primitive
@@ -416,11 +454,13 @@ def build_parser() -> argparse.ArgumentParser:
     render.add_argument("project", nargs="?", help="a project folder or shaderworks.toml")
     _add_shader_options(render)
     _add_render_options(render)
+    _add_channel_options(render)
     render.add_argument("-o", "--output", default="out/render.png", help="output path")
 
     check = sub.add_parser("check", help="compile and link only; exit 2 on error")
     check.add_argument("project", nargs="?", help="a project folder to check every pass of")
     _add_shader_options(check)
+    _add_channel_options(check)
 
     sub.add_parser("doctor", help="show the OpenGL renderer, version and limits")
 

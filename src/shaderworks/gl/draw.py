@@ -530,6 +530,39 @@ def apply_uniforms(
             texture.use(location=unit)
             info.member.value = unit
             unit += 1
+    if matrices is not None:
+        _feed_channel_arrays(compiled, float(matrices.state.time), values, textures)
+
+
+# Shadertoy's per-channel arrays: what each entry holds, from channel iChannel<i>'s texture
+_CHANNEL_ARRAYS = {"iChannelResolution": "vec3", "iChannelTime": "float"}
+
+
+def _feed_channel_arrays(
+    compiled: CompiledProgram,
+    time: float,
+    values: Mapping[str, object],
+    textures: Mapping[str, object],
+) -> None:
+    """Shadertoy's ``iChannelTime[4]`` (every channel plays from 0: the time) and
+    ``iChannelResolution[4]`` (channel i's texture width, height, depth or 1; zeros where
+    no texture is bound), unless the user set them."""
+    for name, glsl_type in _CHANNEL_ARRAYS.items():
+        info = compiled.uniforms.get(name)
+        if info is None or name in values or info.glsl_type != glsl_type:
+            continue
+        if glsl_type == "float":
+            info.member.value = [time] * info.array_length if info.array_length > 1 else time
+            continue
+        sizes: list[tuple[float, float, float]] = []
+        for i in range(info.array_length):
+            texture = textures.get(f"iChannel{i}")
+            if isinstance(texture, _TEXTURE_TYPES):
+                width, height, *depth = texture.size
+                sizes.append((float(width), float(height), float(depth[0]) if depth else 1.0))
+            else:
+                sizes.append((0.0, 0.0, 0.0))
+        info.member.value = sizes if info.array_length > 1 else sizes[0]
 
 
 def apply_state(state: PassState) -> None:
