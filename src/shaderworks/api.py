@@ -439,6 +439,8 @@ def render(
     vertex: ShaderArg = None,
     fragment: ShaderArg = None,
     geometry: ShaderArg = None,
+    *,
+    glslviewer: bool | None = None,
     **options: Unpack[DrawOptions],
 ) -> Image:
     """Render once and return a float32 (H, W, 4) array, row 0 at the top.
@@ -450,8 +452,21 @@ def render(
     ``camera`` (:class:`Camera` or ``"eye=0,0,3;target=0,0,0;fov=45"``), ``model`` (4x4),
     ``lights``, ``time``, ``frame``, ``clear``, ``depth_test``, ``cull``, ``blend``,
     ``output_primitive`` and ``max_vertices`` (legacy geometry shaders).
+
+    A fragment shader whose preprocessor conditions test glslViewer's ``BUFFER_n``,
+    ``DOUBLE_BUFFER_n``, ``BACKGROUND`` or ``POSTPROCESSING`` runs as glslViewer runs it, one
+    pass per define (:mod:`shaderworks.project.multipass`); ``glslviewer=True`` forces that
+    mode, ``False`` renders the file once as written.
     """
     check_options(options, DRAW_OPTIONS)
+    if fragment is not None and glslviewer is not False:
+        from shaderworks.project.multipass import render_glslviewer
+
+        image = render_glslviewer(
+            vertex, fragment, geometry, force=bool(glslviewer), options=options
+        )
+        if image is not None:
+            return image
     spec = make_draw(vertex, fragment, geometry, **options)
     with Renderer(spec) as renderer:
         return renderer.frame()

@@ -135,6 +135,56 @@ def _refuse_draw_options_with_project(args: argparse.Namespace, command: str = "
         )
 
 
+_GLSLVIEWER_REFUSES: tuple[str, ...] = ("geometry", "shader", "primitive", "output_primitive")
+_GLSLVIEWER_REFUSES += ("max_vertices", "cull", "blend", "clear", "point_size")
+
+
+def _glslviewer_runner(args: argparse.Namespace):  # noqa: ANN202
+    """A runner of glslViewer's passes for ``-f FILE`` (--glslviewer, or a shader that tests
+    BUFFER_n, DOUBLE_BUFFER_n, BACKGROUND or POSTPROCESSING); None for a plain render."""
+    from shaderworks.glsl.source import load_source
+    from shaderworks.project.multipass import glslviewer_runner, scan
+
+    if not args.fragment or args.shader:
+        if getattr(args, "glslviewer", False):
+            raise InputError(
+                "--glslviewer needs the fragment shader (-f FILE)",
+                hint="glslViewer runs one fragment file once per buffer; give it with -f",
+            )
+        return None
+    defines = parse_defines(args.defines)
+    source = load_source(args.fragment, label="fragment shader")
+    multipass = scan(source.text, defines)
+    if not multipass and not getattr(args, "glslviewer", False):
+        return None
+    given = [n for n in _GLSLVIEWER_REFUSES if getattr(args, n, None) != _DRAW_OPTIONS.get(n)]
+    if given:
+        flags = ", ".join("--" + name.replace("_", "-") for name in given)
+        raise InputError(
+            f"{flags}: not used when rendering glslViewer's passes (BUFFER_n, DOUBLE_BUFFER_n, "
+            "BACKGROUND, POSTPROCESSING)",
+            hint="glslViewer mode takes -v, --mesh, --size, --set, -D, --camera, --time, "
+            "--frames, --fps and --turntable",
+        )
+    fps = args.fps or 30.0
+    runner = glslviewer_runner(
+        source,
+        vertex=args.vertex,
+        mesh=args.mesh,
+        size=args.size or DEFAULT_SIZE,
+        uniforms=uniform_values(args),
+        defines=defines,
+        camera=args.camera,
+        fps=fps,
+        start_time=args.time,
+        multipass=multipass,
+        uniforms_place="--set",
+        camera_place="--camera",
+    )
+    runner.turntable = args.turntable or None
+    return runner
+
+
 def _refuse_output_over_inputs(output: Path, args: argparse.Namespace) -> None:
     """Refuse an output that is one of the render's own inputs (a shader file, the mesh, a
     texture given with --set, the project file): writing it would destroy that input."""
@@ -199,6 +249,19 @@ def cmd_render(args: argparse.Namespace) -> int:
         fps = args.fps or runner.fps
         runner.animation_frames = frames  # a turntable orbits once over what is rendered
         read = runner.render_frame_uint8 if eight_bit else runner.render_frame
+        if kind == "image" and frames == 1:
+            write_image(output, read(0, fps=fps))
+        else:
+            render_animation((read(i, fps=fps) for i in range(frames)), frames, output, fps)
+        print(output)
+        return 0
+
+    glslviewer = _glslviewer_runner(args)
+    if glslviewer is not None:  # glslViewer's BUFFER_n / POSTPROCESSING passes: a project
+        frames = args.frames or 1
+        fps = args.fps or 30.0
+        glslviewer.animation_frames = frames
+        read = glslviewer.render_frame_uint8 if eight_bit else glslviewer.render_frame
         if kind == "image" and frames == 1:
             write_image(output, read(0, fps=fps))
         else:

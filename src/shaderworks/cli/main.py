@@ -455,6 +455,13 @@ def build_parser() -> argparse.ArgumentParser:
     _add_shader_options(render)
     _add_render_options(render)
     _add_channel_options(render)
+    render.add_argument(
+        "--glslviewer",
+        action="store_true",
+        help="run -f FILE as glslViewer does: once per BUFFER_n / DOUBLE_BUFFER_n define into "
+        "u_buffer<n> / u_doubleBuffer<n>, BACKGROUND, then POSTPROCESSING on u_scene (automatic "
+        "when the shader's #if conditions test those names)",
+    )
     render.add_argument("-o", "--output", default="out/render.png", help="output path")
 
     check = sub.add_parser("check", help="compile and link only; exit 2 on error")

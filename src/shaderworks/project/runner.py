@@ -35,6 +35,7 @@ import os
 import re
 from collections.abc import Mapping
 from dataclasses import replace
+from pathlib import Path
 from typing import Any
 
 import numpy as np
@@ -51,7 +52,7 @@ from shaderworks.errors import (
 from shaderworks.gl import draw as gl_draw
 from shaderworks.gl.feedback import Capture, run_capture
 from shaderworks.gl.gltypes import is_sampler
-from shaderworks.gl.pingpong import FeedbackTarget
+from shaderworks.gl.pingpong import FeedbackTarget, depth_for_sampling
 from shaderworks.gl.program import CompiledProgram, build_program, request_from
 from shaderworks.gl.targets import RenderTarget, check_size
 from shaderworks.gl.textures import (
@@ -61,6 +62,7 @@ from shaderworks.gl.textures import (
     texture_cube,
     texture_for_sampler,
 )
+from shaderworks.glsl.source import ShaderSource
 from shaderworks.image import Image, as_image
 from shaderworks.io.images import load_texture_image, load_texture_volume
 from shaderworks.project.schema import Pass, Project, load_project
@@ -133,10 +135,15 @@ class ProjectRunner:
         turntable: bool | None = None,
         uniforms_place: str = "uniforms",
         camera_place: str = "camera",
+        sources: Mapping[Path, ShaderSource] | None = None,
     ) -> None:
         """``uniforms_place`` and ``camera_place`` name those options in messages: the API
-        keywords by default, the CLI passes its flags (``--set``, ``--camera``)."""
+        keywords by default, the CLI passes its flags (``--set``, ``--camera``). ``sources``
+        gives the text of shaders a pass names by a path that is no file (an in-memory
+        project built from GLSL text, :mod:`shaderworks.project.multipass`)."""
         self.project = project
+        self.sources = dict(sources or {})
+        self.start_time = 0.0  # the time of frame 0 (frame i: start_time + i / fps)
         if uniforms is not None and not isinstance(uniforms, Mapping):
             raise UniformError(
                 f"expected a mapping of uniform names to values, got {type(uniforms).__name__}",
@@ -210,10 +217,10 @@ class ProjectRunner:
         if compiled is None:
             defines = {**self.project.defines_for(render_pass), **self.extra_defines}
             request = request_from(
-                vertex=str(render_pass.vertex) if render_pass.vertex else None,
-                geometry=str(render_pass.geometry) if render_pass.geometry else None,
-                fragment=str(render_pass.fragment) if render_pass.fragment else None,
-                shader=str(render_pass.shader) if render_pass.shader else None,
+                vertex=self._source(render_pass.vertex),
+                geometry=self._source(render_pass.geometry),
+                fragment=self._source(render_pass.fragment),
+                shader=self._source(render_pass.shader),
                 defines=defines,
                 project_root=self.project.root,
                 varyings=render_pass.capture,
@@ -236,6 +243,12 @@ class ProjectRunner:
             )
             self._programs[render_pass.name] = compiled
         return compiled
+
+    def _source(self, path: Path | None) -> str | ShaderSource | None:
+        """What a pass names by ``path``: the file, or the text given in ``sources``."""
+        if path is None:
+            return None
+        return self.sources.get(path, str(path))
 
     def _capture_placed(self, exc: GLSLError, render_pass: Pass) -> GLSLError:
         """A link error about a captured varying, placed at the pass's ``capture`` key."""
@@ -305,6 +318,10 @@ class ProjectRunner:
                 mesh = load_mesh(render_pass.mesh)
             self._meshes[key] = mesh
         return mesh
+
+    def use_mesh(self, pass_name: str, mesh: Mesh) -> None:
+        """Draw ``mesh`` in pass ``pass_name`` instead of the one the pass names."""
+        self._meshes[pass_name] = mesh
 
     def target(self, name: str) -> RenderTarget:
         """The render target ``name`` (of a feedback target: the one drawn this frame)."""
@@ -453,7 +470,7 @@ class ProjectRunner:
         return FrameState(
             size=project.size,
             camera=camera,
-            time=index / fps,
+            time=self.start_time + index / fps,
             time_delta=1.0 / fps,
             frame=index,
             lights=lights,
@@ -469,6 +486,8 @@ class ProjectRunner:
                 bound[sampler] = previous.texture(ref.attachment)
             else:
                 bound[sampler] = self.target(ref.target).texture(ref.attachment)  # type: ignore[arg-type]
+            if ref.attachment == "depth":
+                bound[sampler] = depth_for_sampling(bound[sampler])
         return bound
 
     def _uniforms(
