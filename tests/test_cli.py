@@ -81,10 +81,10 @@ FILES: dict[str, str | bytes] = {
     "legacy.vert": "#version 120\nvoid main() { gl_Position = gl_Vertex; }\n",
     "legacy.frag": "void main() { gl_FragColor = vec4(1.0); }\n",
     "legacy_color.frag": "void main() { gl_FragColor = gl_Color; }\n",
-    # EmitVertex() inside a loop (line 5): the vertex count cannot be counted
+    # EmitVertex() inside a loop (line 5) of 2000 turns: more than GL lets a shader emit
     "loop.geom": (
         "#version 120\n#extension GL_EXT_geometry_shader4 : enable\nvoid main()\n{\n"
-        "    for (int i = 0; i < 3; i++) { gl_Position = gl_PositionIn[0]; EmitVertex(); }\n"
+        "    for (int i = 0; i < 2000; i++) { gl_Position = gl_PositionIn[0]; EmitVertex(); }\n"
         "    EndPrimitive();\n}\n"
     ),
     # straight-line, but it writes no gl_FrontColor for legacy_color.frag to read

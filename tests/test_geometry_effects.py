@@ -209,7 +209,7 @@ def test_missing_max_vertices_points_at_the_output_layout(tmp_path: Path, gl) ->
 
 # -- legacy GL_EXT_geometry_shader4 host parameters (slides 73-76) ----------------------------
 
-# EmitVertex() in a loop: the converter cannot count it, so GL_GEOMETRY_VERTICES_OUT is needed
+# EmitVertex() in a loop of 4 turns: the converter counts it (GL_GEOMETRY_VERTICES_OUT = 4)
 LOOP_GEOM = """#version 120
 #extension GL_EXT_geometry_shader4 : enable
 uniform float HalfSize;
@@ -269,11 +269,9 @@ def test_legacy_host_parameters_take_effect_from_python(
     assert cap.primitives == 3 * per_point
 
 
-def test_legacy_loop_needs_vertices_out() -> None:
-    with pytest.raises(GLSLError, match="inside a loop") as info:
-        sw.check(LEGACY_VERT, LEGACY_FRAG, LOOP_GEOM, primitive="points")
-    assert "geometry_vertices_out" in (info.value.hint or "")
-    assert "--max-vertices" in (info.value.hint or "")
+def test_legacy_loop_is_counted() -> None:
+    program = sw.check(LEGACY_VERT, LEGACY_FRAG, LOOP_GEOM, primitive="points")
+    assert "max_vertices = 4) out;" in program.stages["geometry"].text
 
 
 def write_project(folder: Path, passes: str, files: dict[str, str]) -> Path:
@@ -351,14 +349,13 @@ def test_legacy_host_parameters_take_effect_from_the_project_file(tmp_path: Path
         atol=1e-7,
     )
 
-    # without GL_GEOMETRY_VERTICES_OUT the loop cannot be counted: the error names the key
-    broken = write_project(
+    # without GL_GEOMETRY_VERTICES_OUT the loop is counted: 4 vertices, a 2-triangle strip
+    counted = write_project(
         tmp_path / "q", capture_pass("loop", "loop.geom", "tri.obj", "points"), files
     )
-    with pytest.raises(GLSLError, match="inside a loop") as info:
-        ProjectRunner.open(broken).run_frame(0)
-    assert "loop.geom:6" in str(info.value)
-    assert "geometry_vertices_out" in (info.value.hint or "")
+    runner_q = ProjectRunner.open(counted)
+    runner_q.run_frame(0)
+    assert runner_q.captures["loop"].primitives == 3 * 2
     # an input type that does not match the draw primitive is refused before GL sees it
     mismatch = write_project(
         tmp_path / "r",
@@ -406,10 +403,10 @@ def test_legacy_host_parameters_take_effect_on_the_cli(
     assert quads == 3 * 12 * 12
     assert 0.4 * quads < halves < 0.6 * quads  # one triangle of the strip's two
     assert dots == 3 * 4  # the corners only, one pixel each
-    # the loop cannot be counted: without --max-vertices the CLI says what to add
-    assert cli_main(["check", *shaders]) == 2
-    err = capsys.readouterr().err
-    assert "loop.geom:6" in err and "--max-vertices" in err
+    # the loop is counted: without --max-vertices it links, and nothing is to be noted
+    capsys.readouterr()
+    assert cli_main(["check", *shaders]) == 0
+    assert "warning" not in capsys.readouterr().err
     assert cli_main(["check", *shaders, "--max-vertices", "4"]) == 0
 
 

@@ -241,7 +241,9 @@ void quad(vec4 c) {  // for each corner
 void main() { quad(gl_PositionIn[0]); quad(gl_PositionIn[0] * 0.5); EmitVertex(); }
 """
     assert count_emits(gs) == (9, False)
-    assert count_emits("void main() { for (int i = 0; i < 3; ++i) EmitVertex(); }")[1]
+    assert count_emits("void main() { for (int i = 0; i < 3; ++i) EmitVertex(); }") == (3, False)
+    uniform_bound = "uniform int n;\nvoid main() { for (int i = 0; i < n; ++i) EmitVertex(); }"
+    assert count_emits(uniform_bound) == (1, True)
     # A loop in a function that never emits does not matter.
     assert count_emits(
         "float f() { float s; for (int i = 0; i < 3; ++i) s += 1.0; return s; }"
@@ -253,7 +255,7 @@ void main() { quad(gl_PositionIn[0]); quad(gl_PositionIn[0] * 0.5); EmitVertex()
     assert "layout(triangle_strip, max_vertices = 9) out;" in out["geometry"].text
 
 
-def test_geometry_loop_needs_max_vertices() -> None:
+def test_geometry_loop_over_vertices_in_is_counted() -> None:
     gs = """#version 120
 #extension GL_EXT_geometry_shader4 : enable
 void main() {
@@ -263,12 +265,9 @@ void main() {
     }
 }
 """
-    with pytest.raises(GLSLError) as err:
-        convert_program(
-            {"geometry": gs}, input_primitive="GL_TRIANGLES", source_name={"geometry": "pass.geom"}
-        )
-    assert "--max-vertices" in str(err.value) and "geometry_vertices_out" in str(err.value)
-    assert err.value.place == "pass.geom:4"
+    counted = convert_program({"geometry": gs}, input_primitive="GL_TRIANGLES")["geometry"]
+    assert "layout(triangle_strip, max_vertices = 3) out;" in counted.text
+    assert counted.notes == []
     # No input primitive, and it reads past vertex 0.
     with pytest.raises(GLSLError, match="--primitive"):
         convert_program({"geometry": gs}, max_vertices=3)

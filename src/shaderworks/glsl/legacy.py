@@ -34,19 +34,24 @@ line back to its input line so that driver error messages can be pointed at the 
 
 from __future__ import annotations
 
+import math
 import re
+import warnings
 from collections.abc import Callable, Iterable
 from dataclasses import dataclass, field
+from fractions import Fraction
 from functools import cache
 from importlib import resources
 from typing import Literal
 
 from shaderworks.errors import GLSLError, did_you_mean
+from shaderworks.glsl.geometry_outputs import geometry_output_components
 from shaderworks.glsl.preprocessor import analyze, mask
 from shaderworks.vocabulary import (
     GEOMETRY_INPUT_VERTICES,
     GEOMETRY_OUTPUTS,
     MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS,
+    MAX_GEOMETRY_VERTICES_OUT,
     PRIMITIVE_BY_GL_MODE,
     PRIMITIVE_CLASS,
     STAGES,
@@ -108,6 +113,9 @@ class ConvertedStage:
     """Injected ``sw_*`` uniforms this stage declares (see :data:`LEGACY_UNIFORMS`)."""
     attributes: list[str] = field(default_factory=list)
     """Injected ``sw_*`` attributes this stage declares (see :data:`LEGACY_ATTRIBUTES`)."""
+    notes: list[tuple[int, str]] = field(default_factory=list)
+    """``(1-based input line, one-line note)`` for choices the user should know about (a
+    ``max_vertices`` that could not be counted); :func:`warn_notes` shows them."""
 
     def source_line(self, line: int) -> int | None:
         """Map a 1-based line of :attr:`text` (as drivers report it) to a 1-based input line."""
@@ -532,19 +540,32 @@ def _texcoord_size(sources: Iterable[_Source]) -> int:
 # --------------------------------------------------------------------------------------
 # geometry shader vertex counting
 
-
-_CODE_TOKEN = re.compile(r"[A-Za-z_]\w*|[{}();]")
+# Identifiers, numbers, the two-character operators a loop header uses, any other character.
+_CODE_TOKEN = re.compile(
+    r"[A-Za-z_]\w*|0[xX][0-9a-fA-F]+[uU]?|(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?[uUfF]?"
+    r"|\+\+|--|[-+*/<>=!]=|&&|\|\||\S"
+)
 _LOOP_WORDS = frozenset({"for", "while", "do"})
+# Words followed by `(` that are no function calls.
+_NOT_CALLS = frozenset({"for", "while", "do", "if", "else", "switch", "return", "case"})
+# Trip counts past this are not worth counting exactly (max_vertices is at most 1024).
+_MAX_TRIPS = 1 << 20
 
 
 @dataclass
 class _Function:
+    """What one function body emits: ``EmitVertex()`` calls and calls of other functions,
+    each times the trip counts of the loops around it."""
+
     emits: int = 0
     calls: dict[str, int] = field(default_factory=dict)
-    loops: bool = False
+    unbounded_at: int | None = None
+    """Offset of a loop with no constant trip count around an ``EmitVertex()``."""
+    unbounded_calls: dict[str, int] = field(default_factory=dict)
+    """Functions called inside such a loop -> offset of the loop."""
 
 
-def _functions(masked: str) -> dict[str, _Function]:
+def _functions(masked: str, constants: dict[str, Fraction]) -> dict[str, _Function]:
     """Top-level function bodies of active code: name -> what the body emits and calls.
 
     One pass over the tokens. Overloads share a name; the one that emits most counts.
@@ -555,8 +576,9 @@ def _functions(masked: str) -> dict[str, _Function]:
     candidate: str | None = None  # `name(` seen at top level
     closed = False  # ... and its `)` was the last token
     previous = ""
-    current: _Function | None = None
-    name = ""
+    name: str | None = None
+    body: list[str] = []
+    offsets: list[int] = []
     for m in _CODE_TOKEN.finditer(masked):
         token = m.group()
         if depth == 0:
@@ -569,8 +591,8 @@ def _functions(masked: str) -> dict[str, _Function]:
                 parens = max(parens - 1, 0)
                 closed = parens == 0
             elif token == "{":
-                if closed and candidate:
-                    current, name = _Function(), candidate
+                name = candidate if closed else None
+                body, offsets = [], []
                 depth = 1
                 candidate, closed = None, False
             elif token == ";":
@@ -581,41 +603,354 @@ def _functions(masked: str) -> dict[str, _Function]:
             depth += 1
         elif token == "}":
             depth -= 1
-            if depth == 0 and current is not None:
+            if depth == 0 and name is not None:
+                current = _scan_body(body, offsets, constants)
                 old = functions.get(name)
-                if old is None or old.emits + sum(old.calls.values()) <= current.emits + sum(
-                    current.calls.values()
-                ):
+                if old is None or _weight(old) <= _weight(current):
                     functions[name] = current
-                current = None
-        elif current is not None:
-            if token == "(" and previous not in ("(", ")", ";", "{", "}"):
-                if previous == "EmitVertex":
-                    current.emits += 1
-                elif previous not in _LOOP_WORDS:
-                    current.calls[previous] = current.calls.get(previous, 0) + 1
-            elif token in _LOOP_WORDS:
-                current.loops = True
+                name = None
+        if depth and name is not None and not (depth == 1 and token == "{"):
+            body.append(token)
+            offsets.append(m.start())
         previous = token
     return functions
 
 
-def count_emits(source: str) -> tuple[int, bool]:
+def _weight(fn: _Function) -> int:
+    return fn.emits + sum(fn.calls.values())
+
+
+def _is_name(token: str) -> bool:
+    return token[:1].isalpha() or token[:1] == "_"
+
+
+def _close_paren(tokens: list[str], open_at: int) -> int:
+    """Index of the ``)`` closing the ``(`` at ``open_at`` (``len(tokens)`` if none)."""
+    depth = 0
+    for i in range(open_at, len(tokens)):
+        if tokens[i] == "(":
+            depth += 1
+        elif tokens[i] == ")":
+            depth -= 1
+            if depth == 0:
+                return i
+    return len(tokens)
+
+
+def _scan_body(tokens: list[str], offsets: list[int], constants: dict[str, Fraction]) -> _Function:
+    """Count a function body statement by statement, without recursion (deeply nested code
+    must not exhaust the Python stack). Loops with a constant trip count multiply what they
+    hold; others mark it unbounded. Both branches of an ``if`` count (an upper bound)."""
+    fn = _Function()
+    n = len(tokens)
+    # Open scopes: [kind, multiplier, offset of an uncountable loop around it or None].
+    # "block": a { } body; "stmt": the one statement a for/while/else controls; "if": an
+    # if's statement (an else may follow); "do": a do's statement (while (...); follows).
+    frames: list[list] = [["block", 1, None]]
+
+    def record(at: int, end: int, mult: int, unbounded: int | None) -> None:
+        for j in range(at, end):
+            if j + 1 < n and tokens[j + 1] == "(" and _is_name(tokens[j]):
+                called = tokens[j]
+                if called in _NOT_CALLS:
+                    continue
+                if called == "EmitVertex":
+                    fn.emits += mult
+                    if unbounded is not None and fn.unbounded_at is None:
+                        fn.unbounded_at = unbounded
+                else:
+                    fn.calls[called] = fn.calls.get(called, 0) + mult
+                    if unbounded is not None:
+                        fn.unbounded_calls.setdefault(called, unbounded)
+
+    def finish(i: int) -> int:
+        """A statement ended before token ``i``: close the scopes it completes."""
+        while frames[-1][0] != "block":
+            kind, mult, unbounded = frames.pop()
+            if kind == "if" and i < n and tokens[i] == "else":
+                frames.append(["stmt", mult, unbounded])
+                return i + 1
+            if kind == "do" and i < n and tokens[i] == "while":
+                close = _close_paren(tokens, i + 1)
+                record(i, close, mult, unbounded)
+                i = close + 1
+                if i < n and tokens[i] == ";":
+                    i += 1
+        return i
+
+    i = 0
+    while i < n:
+        token = tokens[i]
+        _, mult, unbounded = frames[-1]
+        if token == "}":
+            while len(frames) > 1 and frames[-1][0] != "block":
+                frames.pop()  # an unterminated statement: malformed, the driver will say
+            if len(frames) > 1:
+                frames.pop()
+            i = finish(i + 1)
+        elif token == "{":
+            frames.append(["block", mult, unbounded])
+            i += 1
+        elif token in ("for", "while", "if", "switch") and i + 1 < n and tokens[i + 1] == "(":
+            close = _close_paren(tokens, i + 1)
+            if token == "for":
+                trips = _trip_count(tokens[i + 2 : close], constants)
+                if trips is None:
+                    unbounded = offsets[i] if unbounded is None else unbounded
+                    record(i + 2, close, mult, unbounded)
+                else:
+                    record(i + 2, close, mult * (trips + 1), unbounded)
+                    mult *= trips
+                frames.append(["stmt", mult, unbounded])
+            elif token == "while":
+                unbounded = offsets[i] if unbounded is None else unbounded
+                record(i + 2, close, mult, unbounded)
+                frames.append(["stmt", mult, unbounded])
+            else:
+                record(i + 2, close, mult, unbounded)
+                if token == "if":
+                    frames.append(["if", mult, unbounded])
+            i = close + 1
+        elif token == "do":
+            frames.append(["do", mult, offsets[i] if unbounded is None else unbounded])
+            i += 1
+        elif token == "else":  # stray: an if that was not recognised
+            i += 1
+        else:
+            # A simple statement: up to its `;` (brackets and initializer lists nest).
+            start, depth, ended = i, 0, False
+            while i < n:
+                t = tokens[i]
+                if t in "([{":
+                    depth += 1
+                elif t in ")]}":
+                    if depth == 0:
+                        break  # `}` without `;`: leave it to the block handling
+                    depth -= 1
+                elif t == ";" and depth == 0:
+                    i += 1
+                    ended = True
+                    break
+                i += 1
+            record(start, i, mult, unbounded)
+            if ended:
+                i = finish(i)
+    return fn
+
+
+def _split(tokens: list[str], sep: str) -> list[list[str]]:
+    """``tokens`` split at ``sep`` outside parentheses."""
+    parts: list[list[str]] = [[]]
+    depth = 0
+    for t in tokens:
+        depth += t in "(["
+        depth -= t in ")]"
+        if t == sep and depth == 0:
+            parts.append([])
+        else:
+            parts[-1].append(t)
+    return parts
+
+
+_TYPE_WORDS = frozenset({"int", "uint", "float", "const", "highp", "mediump", "lowp"})
+_MIRROR = {"<": ">", "<=": ">=", ">": "<", ">=": "<=", "!=": "!="}
+
+
+def _trip_count(header: list[str], constants: dict[str, Fraction]) -> int | None:
+    """Iterations of ``for (header)`` when its bounds are constants, else None.
+
+    Reads ``[type] i = A; i OP B (or B OP i); i++ / ++i / i-- / --i / i += S / i -= S /
+    i = i + S``, with ``A``, ``B``, ``S`` constant expressions (numbers, ``const`` and
+    ``#define`` values, ``gl_VerticesIn``). Float loops count one more when the bound is
+    reached exactly (rounding may let the last step through).
+    """
+    parts = _split(header, ";")
+    if len(parts) != 3:
+        return None
+    init, cond, step = parts
+    while len(init) > 2 and init[0] in _TYPE_WORDS:
+        init = init[1:]
+    if len(init) < 3 or not _is_name(init[0]) or init[1] != "=" or len(_split(init, ",")) > 1:
+        return None
+    var = init[0]
+    start = _evaluate(init[2:], constants)
+    ops = [j for j, t in enumerate(cond) if t in _MIRROR]
+    if len(ops) != 1 or any(t in ("&&", "||", "?") for t in cond):
+        return None
+    op, left, right = cond[ops[0]], cond[: ops[0]], cond[ops[0] + 1 :]
+    if left == [var]:
+        bound = _evaluate(right, constants)
+    elif right == [var]:
+        bound, op = _evaluate(left, constants), _MIRROR[op]
+    else:
+        return None
+    delta: Fraction | None = None
+    if step in ([var, "++"], ["++", var]):
+        delta = Fraction(1)
+    elif step in ([var, "--"], ["--", var]):
+        delta = Fraction(-1)
+    elif len(step) > 2 and step[0] == var and step[1] in ("+=", "-="):
+        delta = _evaluate(step[2:], constants)
+        if delta is not None and step[1] == "-=":
+            delta = -delta
+    elif len(step) > 4 and step[:3] == [var, "=", var] and step[3] in ("+", "-"):
+        delta = _evaluate(step[4:], constants)
+        if delta is not None and step[3] == "-":
+            delta = -delta
+    if start is None or bound is None or delta is None or delta == 0:
+        return None
+    floating = any("." in t or t[-1:] in "fF" and t[:1].isdigit() for t in header) or (
+        "float" in header
+    )
+
+    def holds(value: Fraction) -> bool:
+        return {
+            "<": value < bound,
+            "<=": value <= bound,
+            ">": value > bound,
+            ">=": value >= bound,
+            "!=": value != bound,
+        }[op]
+
+    if not holds(start):
+        return 0
+    distance = (bound - start) / delta  # steps to reach the bound (> 0 here, or wrong way)
+    if distance <= 0:
+        return None  # the step runs away from the bound: endless (or wraps around)
+    if op == "!=":
+        if floating or distance.denominator != 1:
+            return None  # steps over the bound
+        trips = int(distance)
+    elif op in ("<", ">"):
+        trips = math.ceil(distance) + (1 if floating and distance.denominator == 1 else 0)
+    else:
+        trips = math.floor(distance) + 1
+    return trips if trips <= _MAX_TRIPS else None
+
+
+def _evaluate(tokens: list[str], constants: dict[str, Fraction]) -> Fraction | None:
+    """Value of a constant expression of numbers, names in ``constants``, ``+ - * / %``,
+    parentheses and ``int()``/``float()``; None for anything else. Integer division
+    truncates when both sides are whole numbers, as GLSL's int division does."""
+    pos = 0
+
+    def number(t: str) -> Fraction | None:
+        try:
+            if t[:2] in ("0x", "0X"):
+                return Fraction(int(t.rstrip("uU"), 16))
+            return Fraction(t.rstrip("uUfF"))
+        except (ValueError, ZeroDivisionError):
+            return None
+
+    def primary(level: int) -> Fraction | None:
+        nonlocal pos
+        if pos >= len(tokens) or level > 32:
+            return None
+        t = tokens[pos]
+        pos += 1
+        if t in ("-", "+"):
+            value = primary(level + 1)
+            return None if value is None else (-value if t == "-" else value)
+        if t == "(":
+            value = expression(level + 1)
+            if pos >= len(tokens) or tokens[pos] != ")":
+                return None
+            pos += 1
+            return value
+        if t in ("int", "uint", "float") and pos < len(tokens) and tokens[pos] == "(":
+            value = primary(level + 1)
+            if value is None:
+                return None
+            return Fraction(math.trunc(value)) if t != "float" else value
+        if t[:1].isdigit() or t[:1] == ".":
+            return number(t)
+        return constants.get(t)
+
+    def term(level: int) -> Fraction | None:
+        nonlocal pos
+        value = primary(level)
+        while value is not None and pos < len(tokens) and tokens[pos] in ("*", "/", "%"):
+            op = tokens[pos]
+            pos += 1
+            other = primary(level)
+            if other is None or (op != "*" and other == 0):
+                return None
+            if op == "*":
+                value *= other
+            elif op == "/":
+                whole = value.denominator == 1 and other.denominator == 1
+                value = Fraction(math.trunc(value / other)) if whole else value / other
+            else:
+                value = Fraction(math.fmod(value, other)) if value.denominator == 1 else None
+        return value
+
+    def expression(level: int) -> Fraction | None:
+        nonlocal pos
+        value = term(level)
+        while value is not None and pos < len(tokens) and tokens[pos] in ("+", "-"):
+            op = tokens[pos]
+            pos += 1
+            other = term(level)
+            if other is None:
+                return None
+            value = value + other if op == "+" else value - other
+        return value
+
+    result = expression(0)
+    return result if pos == len(tokens) else None
+
+
+_DEFINE_RE = re.compile(r"^[ \t]*#[ \t]*define[ \t]+([A-Za-z_]\w*)(?![\w(])[ \t]*(.*)$", re.M)
+_CONST_RE = re.compile(
+    r"\bconst\s+(?:(?:highp|mediump|lowp)\s+)?(?:int|uint|float)\s+([A-Za-z_]\w*)\s*=\s*([^;{}]*);"
+)
+
+
+def _constants(masked: str, vertices_in: int | None) -> dict[str, Fraction]:
+    """Numeric constants active code defines (``#define N 4``, ``const int N = 4;``) and
+    ``gl_VerticesIn``; a name given two different values is left out."""
+    found: dict[str, Fraction] = {}
+    if vertices_in is not None:
+        found["gl_VerticesIn"] = found["sw_VerticesIn"] = Fraction(vertices_in)
+    twice: set[str] = set()
+    matches = sorted(
+        [*_DEFINE_RE.finditer(masked), *_CONST_RE.finditer(masked)], key=lambda m: m.start()
+    )
+    for m in matches:
+        name = m.group(1)
+        tokens = [t.group() for t in _CODE_TOKEN.finditer(m.group(2))]
+        value = _evaluate(tokens, found) if tokens else None
+        if value is None or (name in found and found[name] != value):
+            twice.add(name)
+        found[name] = value if value is not None else Fraction(0)
+    for name in twice:
+        found.pop(name, None)
+    return found
+
+
+def count_emits(source: str, vertices_in: int | None = None) -> tuple[int, bool]:
     """Upper bound of the vertices ``main`` of a geometry shader emits.
 
     Counts ``EmitVertex()`` calls in active code, following calls into helper functions (a
-    helper that emits twice, called three times, counts six). Returns ``(count,
-    has_loops)``, where ``has_loops`` says a ``for``/``while``/``do`` loop sits in a function
-    that emits, so the count is not an upper bound. Linear in the size of the source.
+    helper that emits twice, called three times, counts six) and multiplying by the trip
+    count of ``for`` loops with constant bounds (``vertices_in`` is ``gl_VerticesIn``).
+    Returns ``(count, unbounded)``, where ``unbounded`` says an ``EmitVertex()`` sits in a
+    loop whose trip count is not known (a ``while``/``do`` loop, a bound read from a
+    uniform), so the count is no upper bound. Linear in the size of the source.
     """
-    return _count_emits_masked(analyze(source).active_code())
+    masked = analyze(source).active_code()
+    count, unbounded = _count_emits_masked(masked, _constants(masked, vertices_in))
+    return count, unbounded is not None
 
 
-def _count_emits_masked(masked: str) -> tuple[int, bool]:
-    functions = _functions(masked)
+def _count_emits_masked(masked: str, constants: dict[str, Fraction]) -> tuple[int, int | None]:
+    """``(count, offset of an uncountable loop around an emit or None)``."""
+    functions = _functions(masked, constants)
     if "main" not in functions:
-        return len(_EMIT_RE.findall(masked)), bool(_LOOP_RE.search(masked))
+        loop = _LOOP_RE.search(masked)
+        return len(_EMIT_RE.findall(masked)), loop.start() if loop else None
     counts: dict[str, int] = {}
+    unbounded: dict[str, int | None] = {}
     visiting: set[str] = set()
     # Depth-first with an explicit stack: (function, whether its callees are counted).
     stack: list[tuple[str, bool]] = [("main", False)]
@@ -634,11 +969,16 @@ def _count_emits_masked(masked: str) -> tuple[int, bool]:
         visiting.discard(fn)
         # A call back into a function still being counted (recursion, illegal in GLSL)
         # adds nothing.
-        counts[fn] = body.emits + sum(
-            n * counts.get(other, 0) for other, n in body.calls.items() if other != fn
-        )
-    loops = any(counts.get(fn, 0) and f.loops for fn, f in functions.items())
-    return counts["main"], bool(loops)
+        callees = [other for other in body.calls if other != fn and other in counts]
+        counts[fn] = body.emits + sum(body.calls[other] * counts[other] for other in callees)
+        at = body.unbounded_at
+        for other in callees:
+            if at is None and counts[other] and other in body.unbounded_calls:
+                at = body.unbounded_calls[other]
+            if at is None:
+                at = unbounded[other]
+        unbounded[fn] = at
+    return counts["main"], unbounded["main"]
 
 
 _COMPONENTS = {"float": 1, "int": 1, "uint": 1, "bool": 1}
@@ -802,6 +1142,9 @@ class _GeometryLayout:
     vertices_in: str | None  # value of sw_VerticesIn
     output_layout: str | None
     max_vertices: int | None
+    unbounded_at: int | None = None
+    """Offset of the loop that keeps EmitVertex() from being counted: max_vertices is
+    then the most the output budget allows, decided once the outputs are known."""
 
 
 _IN_LAYOUT_RE = re.compile(
@@ -818,36 +1161,44 @@ def _geometry_layout(
     input_primitive: str | int | None,
     output_primitive: str | int | None,
     max_vertices: int | None,
+    max_output_vertices: int,
 ) -> _GeometryLayout:
     own_in = src.find(_IN_LAYOUT_RE)
     own_out = src.find(_OUT_LAYOUT_RE)
     layout = _GeometryLayout(None, None, None, None)
     if own_in:
         layout.vertices_in = "gl_in.length()"
+        count_in: int | None = _VERTICES_IN[own_in.group(1)]
     else:
         if input_primitive is None:
             layout.input_layout = _guess_points(src)
         else:
             layout.input_layout = normalize_primitive(input_primitive, "input")
-        layout.vertices_in = str(_VERTICES_IN[layout.input_layout])
+        count_in = _VERTICES_IN[layout.input_layout]
+        layout.vertices_in = str(count_in)
     if not own_out:
         layout.output_layout = normalize_primitive(output_primitive or "triangle_strip", "output")
         if max_vertices is None:
-            count, loops = _count_emits_masked(src.masked)
-            if loops:
-                m = src.find(_LOOP_RE)
+            count, unbounded_at = _count_emits_masked(src.masked, _constants(src.masked, count_in))
+            if unbounded_at is not None:
+                layout.unbounded_at = unbounded_at
+                return layout
+            if count > max_output_vertices:
+                emit = src.find(_EMIT_RE)
                 raise GLSLError(
-                    "cannot tell how many vertices this geometry shader emits: it emits "
-                    "inside a loop",
-                    hint="pass max_vertices (command line: --max-vertices N, project: "
-                    "geometry_vertices_out = N) with the most vertices one invocation emits",
-                    place=src.place(m.start() if m else 0),
+                    f"the geometry shader emits up to {count} vertices per invocation "
+                    f"(counted from its EmitVertex() calls and loop bounds), more than the "
+                    f"{max_output_vertices} GL_MAX_GEOMETRY_OUTPUT_VERTICES allows",
+                    hint="emit fewer vertices per input primitive (split the work over "
+                    "instances or passes); if a loop stops early (break), give the real "
+                    "bound: --max-vertices N (project: geometry_vertices_out = N)",
+                    place=src.place(emit.start() if emit else 0),
                 )
             max_vertices = max(count, 1)
-        if not 1 <= max_vertices <= GEOMETRY_TOTAL_OUTPUT_COMPONENTS:
+        if not 1 <= max_vertices <= max_output_vertices:
             raise GLSLError(
                 f"max_vertices = {max_vertices} is out of range",
-                hint=f"use 1 to {GEOMETRY_TOTAL_OUTPUT_COMPONENTS}",
+                hint=f"use 1 to {max_output_vertices}",
                 place=src.place(0),
             )
         layout.max_vertices = max_vertices
@@ -858,8 +1209,9 @@ def _guess_points(src: _Source) -> str:
     """Input layout when none was given: points, if the shader reads only vertex 0."""
     problem = src.find(_word("gl_VerticesIn"))
     inputs = ["gl_PositionIn", "gl_PointSizeIn", *(f"gl_{m}In" for m in _MEMBERS)]
-    # User inputs: `varying in vec3 normal[];` (the declaration itself has no index).
-    user = re.findall(r"\bvarying\s+in\s+(?:\w+\s+)*?\w+\s+(\w+)\s*\[", src.masked)
+    # User inputs: `varying in vec3 normal[];` (the declaration itself has no index)
+    # and `varying vec3 normal[];`, an input too (see _GS_ARRAY_VARYING_RE).
+    user = re.findall(r"\bvarying\s+(?!out\b)(?:in\s+)?(?:\w+\s+)*?\w+\s+(\w+)\s*\[", src.masked)
     for name in [*inputs, *user]:
         for m in _word(name).finditer(src.masked):
             if problem:
@@ -944,6 +1296,13 @@ def _rename_reserved(editor: _Editor, src: _Source) -> dict[str, str]:
     return renamed
 
 
+# `varying vec3 normal[];` (or `[3]`) in a geometry shader: the lookahead keeps the text.
+_GS_ARRAY_VARYING_RE = re.compile(
+    r"\bvarying\b(?=(?:\s+(?:flat|smooth|noperspective|centroid|invariant|highp|mediump|lowp)\b)*"
+    r"\s+\w+\s+\w+\s*\[)"
+)
+
+
 def _member_of_input(member: str) -> Callable[[str], str]:
     """The rewrite of legacy ``gl_<member>In[i]`` to the converter's input block."""
     return lambda index: f"sw_in[{index}].{member}"
@@ -1024,6 +1383,8 @@ def _convert_body(src: _Source, vertices_in: str | None) -> tuple[str, dict[str,
         ed.sub(_word("varying"), "out")
     elif stage == "geometry":
         ed.sub(re.compile(r"\bvarying[ \t]+(in|out)\b"), r"\1")
+        # Tutorials often omit EXT's in/out: an array varying is per input vertex, an input.
+        ed.sub(_GS_ARRAY_VARYING_RE, "in")
         ed.sub(_word("varying"), "out")
     else:
         ed.sub(_word("varying"), "in")
@@ -1169,6 +1530,8 @@ def convert_program(
     max_vertices: int | None = None,
     target_version: int = 330,
     source_name: dict[Stage, str] | None = None,
+    max_output_vertices: int = MAX_GEOMETRY_VERTICES_OUT,
+    max_output_components: int = MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS,
 ) -> dict[Stage, ConvertedStage]:
     """Convert every legacy stage of a program to core GLSL; inject noise where called.
 
@@ -1177,7 +1540,12 @@ def convert_program(
     the program's modern stages). ``input_primitive`` is the draw primitive (needed by an
     ``GL_EXT_geometry_shader4`` geometry shader that reads more than vertex 0),
     ``output_primitive`` its output (default ``triangle_strip``) and ``max_vertices`` its
-    ``max_vertices`` (default: the number of ``EmitVertex()`` calls, if it has no loops).
+    ``max_vertices`` (default: counted from the ``EmitVertex()`` calls, times the trip
+    counts of loops with constant bounds or ``gl_VerticesIn``; where a loop cannot be
+    counted, the most that ``max_output_vertices`` (GL_MAX_GEOMETRY_OUTPUT_VERTICES) and
+    ``max_output_components`` (GL_MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS) allow for the
+    shader's outputs, with a note in :attr:`ConvertedStage.notes`). The defaults of both
+    limits are the values every GL 3.2+ driver offers (and llvmpipe's).
     ``source_name`` names the stages in error places (``file:line``, lines of ``stages``).
 
     Raises :class:`GLSLError` for what cannot be converted: compatibility built-ins with no
@@ -1211,6 +1579,7 @@ def convert_program(
                 input_primitive=input_primitive,
                 output_primitive=output_primitive,
                 max_vertices=max_vertices,
+                limits=(max_output_vertices, max_output_components),
             )
         else:
             result[stage] = _convert_modern(src)
@@ -1245,11 +1614,12 @@ def _convert_legacy(
     input_primitive: str | int | None,
     output_primitive: str | int | None,
     max_vertices: int | None,
+    limits: tuple[int, int],
 ) -> ConvertedStage:
     stage = src.stage
     layout = None
     if stage == "geometry":
-        layout = _geometry_layout(src, input_primitive, output_primitive, max_vertices)
+        layout = _geometry_layout(src, input_primitive, output_primitive, max_vertices, limits[0])
     body, renamed, extra = _convert_body(src, layout.vertices_in if layout else None)
     ed = _Editor(body, src.hidden)
     noise_files = _rename_noise(ed)
@@ -1266,10 +1636,7 @@ def _convert_legacy(
     if layout is not None:
         if layout.input_layout:
             injected.append(f"layout({layout.input_layout}) in;")
-        if layout.output_layout:
-            injected.append(
-                f"layout({layout.output_layout}, max_vertices = {layout.max_vertices}) out;"
-            )
+        output_at = len(injected)  # the output layout goes here once max_vertices is known
         if _word("sw_VerticesIn").search(mask(body, src.hidden)):
             if layout.vertices_in and layout.vertices_in.isdigit():
                 injected.append(f"const int sw_VerticesIn = {layout.vertices_in};")
@@ -1293,8 +1660,22 @@ def _convert_legacy(
         injected += _block_lines("out", writes, texcoords, "sw_out")
     injected += extra
 
+    notes: list[tuple[int, str]] = []
+    if layout is not None and layout.output_layout:
+        comment = ""
+        if layout.unbounded_at is not None:
+            layout.max_vertices, note = _fallback_max_vertices(
+                src, "\n".join([*injected, body]), limits
+            )
+            line = src.masked.count("\n", 0, layout.unbounded_at) + 1
+            notes.append((line, note))
+            comment = "  // shaderworks: " + note
+        injected.insert(
+            output_at,
+            f"layout({layout.output_layout}, max_vertices = {layout.max_vertices}) out;{comment}",
+        )
     if layout is not None and layout.max_vertices is not None:
-        _check_geometry_budget(src, body, writes, texcoords, layout.max_vertices)
+        _check_geometry_budget(src, body, writes, texcoords, layout.max_vertices, limits[1])
 
     injected += _noise_lines(noise_files, es=False)
     lines = body.split("\n")
@@ -1313,13 +1694,41 @@ def _convert_legacy(
         renamed=renamed,
         uniforms=uniforms,
         attributes=attributes,
+        notes=notes,
     )
 
 
-def _check_geometry_budget(
-    src: _Source, body: str, writes: set[str], texcoords: int, max_vertices: int
+def _fallback_max_vertices(src: _Source, text: str, limits: tuple[int, int]) -> tuple[int, str]:
+    """max_vertices for a geometry shader whose loops cannot be counted: the most the
+    driver allows for its outputs; and the note that says so (``text``: the converted
+    declarations and body, to count the output components of)."""
+    max_output_vertices, max_output_components = limits
+    per_vertex = geometry_output_components(text)
+    value = max(1, min(max_output_vertices, max_output_components // per_vertex))
+    note = (
+        f"EmitVertex() runs in a loop with no constant trip count: max_vertices = {value}, "
+        f"the most GL allows for {per_vertex} output components per vertex; set the real "
+        "bound with --max-vertices N (project: geometry_vertices_out = N)"
+    )
+    return value, note
+
+
+def warn_notes(
+    stage: ConvertedStage, origin: Callable[[int], tuple[str, int] | None], name: str
 ) -> None:
-    """max_vertices x components per vertex must fit GL_MAX_GEOMETRY_TOTAL_OUTPUT_COMPONENTS."""
+    """Show the notes of a converted stage as ``UserWarning`` s, placed at the user's
+    ``file:line`` (``origin`` maps a 1-based line of the converter's input to it)."""
+    for line, note in stage.notes:
+        where = origin(line)
+        place = f"{where[0]}:{where[1]}" if where else name
+        warnings.warn(f"{place}: {note}", UserWarning, stacklevel=3)
+
+
+def _check_geometry_budget(
+    src: _Source, body: str, writes: set[str], texcoords: int, max_vertices: int, limit: int
+) -> None:
+    """max_vertices x components per vertex must fit GL_MAX_limit
+    (``limit``)."""
     masked = mask(body, src.hidden)
     per_vertex = 4  # gl_Position
     if re.search(r"(?<!\.)\bgl_PointSize\b", masked):  # written, not gl_in[i].gl_PointSize
@@ -1327,13 +1736,13 @@ def _check_geometry_budget(
     per_vertex += sum(texcoords * 4 if m == "TexCoord" else 4 for m in writes)
     per_vertex += _user_output_components(masked)
     total = per_vertex * max_vertices
-    if total > GEOMETRY_TOTAL_OUTPUT_COMPONENTS:
+    if total > limit:
         emit = src.find(_EMIT_RE)
         raise GLSLError(
             f"the geometry shader outputs {per_vertex} components per vertex x "
             f"max_vertices {max_vertices} = {total}, over the "
-            f"{GEOMETRY_TOTAL_OUTPUT_COMPONENTS} that GL guarantees",
-            hint=f"emit at most {GEOMETRY_TOTAL_OUTPUT_COMPONENTS // per_vertex} vertices "
+            f"{limit} that GL allows",
+            hint=f"emit at most {limit // per_vertex} vertices "
             "(--max-vertices / geometry_vertices_out), or write fewer outputs "
             "(each gl_TexCoord unit costs 4)",
             place=src.place(emit.start() if emit else 0),
