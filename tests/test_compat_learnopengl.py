@@ -562,3 +562,101 @@ def test_alias_rules_are_unambiguous() -> None:
     assert len(words) == len(set(words))
     for name in ("aOffset", "instanceMatrix", "aBitangent", "weights", "inst", "a", "s", "vs"):
         assert attribute_array(name) is None, name
+
+
+# -- the uniform names, value by value ----------------------------------------------------
+
+NAMES_EYE = (1.5, -0.5, 3.5)
+NAMES_TARGET = (0.2, 0.1, -0.3)
+
+
+def _expected_matrices() -> dict[str, np.ndarray]:
+    """view, projection and model computed here (gluLookAt / gluPerspective by hand)."""
+    eye, target = np.array(NAMES_EYE), np.array(NAMES_TARGET)
+    back = _unit(eye - target)
+    right = _unit(np.cross((0.0, 1.0, 0.0), back))
+    up = np.cross(back, right)
+    view = np.eye(4)
+    view[:3, :3] = np.stack([right, up, back])
+    view[:3, 3] = -view[:3, :3] @ eye
+    near, far, f = 0.1, 100.0, 1.0 / math.tan(math.radians(30.0) / 2.0)
+    projection = np.zeros((4, 4))
+    projection[0, 0] = f / 2.0  # a 2:1 image
+    projection[1, 1] = f
+    projection[2, 2:] = ((far + near) / (near - far), 2.0 * far * near / (near - far))
+    projection[3, 2] = -1.0
+    return {"model": MODEL, "view": view, "projection": projection}
+
+
+def _expected_value(kind: str) -> np.ndarray:
+    m = _expected_matrices()
+    light = np.array([0.5, 3.0, -1.0])
+    values = {
+        "model": m["model"],
+        "view": m["view"],
+        "projection": m["projection"],
+        "modelView": m["view"] @ m["model"],
+        "mvp": m["projection"] @ m["view"] @ m["model"],
+        "normal": np.linalg.inv(m["model"][:3, :3]).T,  # world space, as LearnOpenGL
+        "eye": np.array(NAMES_EYE),
+        "light": light,
+    }
+    value = values[kind]
+    return value.T.reshape(-1) if value.ndim == 2 else value  # matrices by columns
+
+
+NAME_CASES = [
+    # LearnOpenGL
+    ("model", "mat4", "model"),
+    ("view", "mat4", "view"),
+    ("projection", "mat4", "projection"),
+    ("normalMatrix", "mat3", "normal"),
+    ("viewPos", "vec3", "eye"),
+    ("camPos", "vec3", "eye"),
+    ("viewPosition", "vec3", "eye"),
+    ("lightPos", "vec3", "light"),
+    # the engine spellings
+    ("u_model", "mat4", "model"),
+    ("uView", "mat4", "view"),
+    ("uProjection", "mat4", "projection"),
+    ("cameraPos", "vec3", "eye"),
+    ("mvp", "mat4", "mvp"),
+    # opengl-tutorial.org
+    ("MVP", "mat4", "mvp"),
+    ("M", "mat4", "model"),
+    ("V", "mat4", "view"),
+    ("LightPosition_worldspace", "vec3", "light"),
+    # three.js
+    ("modelMatrix", "mat4", "model"),
+    ("viewMatrix", "mat4", "view"),
+    ("projectionMatrix", "mat4", "projection"),
+    ("modelViewMatrix", "mat4", "modelView"),
+    ("cameraPosition", "vec3", "eye"),
+    # MDN WebGL
+    ("uModelViewMatrix", "mat4", "modelView"),
+    ("uProjectionMatrix", "mat4", "projection"),
+]
+
+
+@pytest.mark.parametrize(("name", "glsl_type", "kind"), NAME_CASES, ids=[c[0] for c in NAME_CASES])
+def test_engine_uniform_names(name: str, glsl_type: str, kind: str) -> None:
+    """Each name gets what its tool means by it (pixel i holds component i)."""
+    count = {"mat4": 16, "mat3": 9, "vec3": 3}[glsl_type]
+    if glsl_type.startswith("mat"):
+        n = int(glsl_type[-1])
+        read = f"{name}[i / {n}][i % {n}]"
+    else:
+        read = f"{name}[i]"
+    fragment = (
+        f"#version 330 core\nuniform {glsl_type} {name};\nout vec4 colour;\n"
+        f"void main() {{ int i = int(gl_FragCoord.x) % {count}; "
+        f"colour = vec4({read}, 0.0, 0.0, 1.0); }}\n"
+    )
+    image = sw.render(
+        fragment=fragment,
+        size=(32, 16),
+        camera=f"eye={_vector(NAMES_EYE)};target={_vector(NAMES_TARGET)};fov=30",
+        model=MODEL,
+        lights=[Light(position=(0.5, 3.0, -1.0))],
+    )
+    np.testing.assert_allclose(image[0, :count, 0], _expected_value(kind), rtol=1e-5, atol=1e-6)

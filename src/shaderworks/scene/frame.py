@@ -4,9 +4,11 @@ A shader that declares one of these names gets it fed automatically. Names follo
 (ShaderEd's ``ModelToWorldMatrix``, ``CameraMatrix``, ``ProjectionMatrix``), plus the usual
 companions and the names other tools' users expect: glslViewer and The Book of Shaders
 (``u_time``), Shadertoy (``iTime``), LearnOpenGL (``model``, ``view``, ``projection``,
-``viewPos``), opengl-tutorial.org (``MVP``) and three.js (``modelViewMatrix``), with the
-``u_model``/``uModel`` spellings of the LearnOpenGL names. A name is fed only when the shader's
-declared type fits (a ``uniform int model`` is left alone), and a value the user sets wins.
+``viewPos``), opengl-tutorial.org (``MVP``), three.js (``modelViewMatrix``) and MDN's WebGL
+tutorial (``uModelViewMatrix``), with the ``u_model``/``uModel`` spellings of the LearnOpenGL
+names. A name is fed only when the shader's declared type fits (a ``uniform int model`` is
+left alone), and a value the user sets wins. Uniform blocks whose members carry these names
+are filled too (``gl/blocks.py``).
 """
 
 from __future__ import annotations
@@ -199,7 +201,8 @@ _ENGINE_NAMES: dict[str, tuple[str, Provider]] = {
     "mvp": ("mat4", _MVP),
     "viewPos": ("vec3", _eye),
     "cameraPos": ("vec3", _eye),
-    "camPos": ("vec3", _eye),
+    "camPos": ("vec3", _eye),  # LearnOpenGL's PBR chapters
+    "viewPosition": ("vec3", _eye),  # LearnOpenGL's area-light chapters
     "eyePos": ("vec3", _eye),
     "lightPos": ("vec3", _light_pos),
     "lightColor": ("vec3", _light_color),
@@ -261,7 +264,14 @@ BUILTIN_UNIFORMS: dict[str, tuple[str, Provider]] = {
     **{k: v for k, v in _spellings(_ENGINE_NAMES).items() if k != "u_normalMatrix"},
     # opengl-tutorial.org
     "MVP": ("mat4", _MVP),
+    "M": ("mat4", _MODEL),  # tutorial 8 on: MVP, V and M
+    "V": ("mat4", _VIEW),
     "LightPosition_worldspace": ("vec3", _light_pos),
+    # MDN's WebGL tutorial (its uNormalMatrix is the uModel spelling of normalMatrix: world)
+    "uModelViewMatrix": ("mat4", _MV),
+    "uProjectionMatrix": ("mat4", _PROJ),
+    "uModelMatrix": ("mat4", _MODEL),
+    "uViewMatrix": ("mat4", _VIEW),
     # three.js ShaderMaterial (normalMatrix is LearnOpenGL's above)
     "modelMatrix": ("mat4", _MODEL),
     "viewMatrix": ("mat4", _VIEW),
