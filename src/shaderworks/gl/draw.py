@@ -530,8 +530,26 @@ def apply_uniforms(
             texture.use(location=unit)
             info.member.value = unit
             unit += 1
+    _feed_texture_sizes(compiled, values, textures)
     if matrices is not None:
         _feed_channel_arrays(compiled, float(matrices.state.time), values, textures)
+
+
+def _feed_texture_sizes(
+    compiled: CompiledProgram, values: Mapping[str, object], textures: Mapping[str, object]
+) -> None:
+    """glslViewer's ``uniform vec2 <sampler>Resolution`` (``u_tex0Resolution`` for
+    ``u_tex0``): the bound texture's width and height (a ``vec3`` also gets its depth, or
+    1), unless the user set it. Left alone (0) where no texture is bound."""
+    for name, texture in textures.items():
+        info = compiled.uniforms.get(f"{name}Resolution")
+        if info is None or f"{name}Resolution" in values or not is_texture(texture):
+            continue
+        if info.glsl_type not in ("vec2", "vec3") or info.array_length != 1:
+            continue
+        width, height, *depth = texture.size  # type: ignore[attr-defined]
+        size = (float(width), float(height), float(depth[0]) if depth else 1.0)
+        info.member.value = size[: 2 if info.glsl_type == "vec2" else 3]
 
 
 # Shadertoy's per-channel arrays: what each entry holds, from channel iChannel<i>'s texture
