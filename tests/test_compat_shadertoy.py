@@ -190,6 +190,14 @@ def test_cli_channel0_end_to_end(tmp_path: Path, capsys: pytest.CaptureFixture[s
     )
     assert code == 2
     assert "both give iChannel0" in capsys.readouterr().err
+    # iTimeDelta and iFrameRate follow --fps
+    timing = tmp_path / "timing.glsl"
+    timing.write_text(
+        "void mainImage(out vec4 c, in vec2 p) { c = vec4(iTimeDelta, iFrameRate, 0, 1); }"
+    )
+    code = main(["render", "-f", str(timing), "--fps", "20", "--size", "1x1", "-o", str(out)])
+    assert code == 0, capsys.readouterr().err
+    np.testing.assert_allclose(read_image(out)[0, 0], [0.05, 20.0, 0.0, 1.0], rtol=1e-6)
     # a channel the shader does not sample
     assert main(["check", "-f", str(shader), "--channel2", str(png)]) == 2
     assert "no active sampler iChannel2" in capsys.readouterr().err

@@ -83,6 +83,7 @@ def _draw_from_args(args: argparse.Namespace):  # noqa: ANN202
         max_vertices=args.max_vertices,
     )
     spec.place = "--set"
+    spec.fps = getattr(args, "fps", None) or spec.fps  # iTimeDelta/TimeDelta: one frame at --fps
     return spec
 
 
