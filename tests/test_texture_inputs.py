@@ -467,3 +467,29 @@ void main() {
     )
     assert result.returncode == 0, result.stderr
     np.testing.assert_allclose(np.load(tmp_path / "out.npy")[0, 0], [1.0, 4.0, 1.0, 1.0])
+
+
+def test_cli_texture_flags_are_u_tex_n(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+    from shaderworks.cli.main import main
+
+    Image.fromarray(np.full((3, 5), 51, dtype=np.uint8), "L").save(tmp_path / "a.png")
+    Image.fromarray(np.full((2, 7), 255, dtype=np.uint8), "L").save(tmp_path / "b.png")
+    (tmp_path / "s.frag").write_text(
+        """#version 330 core
+uniform sampler2D u_tex0;
+uniform sampler2D u_tex1;
+uniform vec2 u_tex0Resolution;
+uniform vec2 u_tex1Resolution;
+out vec4 color;
+void main() {
+    color = vec4(u_tex0Resolution, u_tex1Resolution) * 10.0
+        + vec4(texture(u_tex0, vec2(0.5)).r, texture(u_tex1, vec2(0.5)).r, 0.0, 0.0);
+}
+"""
+    )
+    monkeypatch.chdir(tmp_path)
+    argv = ["render", "-f", "s.frag", "--size", "1x1", "-o", "out.npy"]
+    assert main([*argv, "--texture", "a.png", "--texture", "b.png:nearest"]) == 0
+    np.testing.assert_allclose(np.load("out.npy")[0, 0], [50.2, 31, 70, 20], atol=1e-5)
+    # the n-th --texture and --set u_tex<n> must not both give one sampler
+    assert main([*argv, "--texture", "a.png", "--set", "u_tex0=b.png"]) == 2

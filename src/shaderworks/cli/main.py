@@ -310,9 +310,34 @@ def channel_values(args: argparse.Namespace) -> dict[str, str]:
     return values
 
 
+def _add_texture_option(parser: argparse.ArgumentParser) -> None:
+    parser.add_argument(
+        "--texture",
+        dest="textures",
+        action="append",
+        default=[],
+        metavar="FILE[:OPTIONS]",
+        help="an image for sampler u_tex0, the next --texture for u_tex1, ... (glslViewer's "
+        "image arguments; their sizes go to u_tex<n>Resolution); the same as --set "
+        "u_tex<n>=FILE",
+    )
+
+
+def texture_values(args: argparse.Namespace) -> dict[str, str]:
+    """``{"u_tex0": FILE, "u_tex1": ...}`` from the --texture options, in order."""
+    return {f"u_tex{i}": value for i, value in enumerate(getattr(args, "textures", None) or [])}
+
+
 def uniform_values(args: argparse.Namespace) -> dict[str, str]:
-    """The --set values with the --channelN files added (each uniform given once)."""
+    """The --set values with the --texture and --channelN files added (each uniform given once)."""
     values = parse_sets(getattr(args, "sets", []))
+    for name, value in texture_values(args).items():
+        if name in values and values[name] != value:
+            raise InputError(
+                f"--texture {value!r} and --set {name}={values[name]!r} both give {name}",
+                hint=f"give {name} once: the n-th --texture FILE is --set u_tex<n>=FILE",
+            )
+        values[name] = value
     for name, value in channel_values(args).items():
         flag = f"--channel{name[len('iChannel') :]}"
         if name in values and values[name] != value:
@@ -455,6 +480,7 @@ def build_parser() -> argparse.ArgumentParser:
     _add_shader_options(render)
     _add_render_options(render)
     _add_channel_options(render)
+    _add_texture_option(render)
     render.add_argument(
         "--glslviewer",
         action="store_true",
