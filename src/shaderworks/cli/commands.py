@@ -619,7 +619,7 @@ def cmd_new(args: argparse.Namespace) -> int:
     from shaderworks.project.scaffold import new_project
 
     folder = check_output_path(args.name, flag="new NAME")
-    path = new_project(folder, folder.name)
+    path = new_project(folder, folder.name, template=args.template)
     print(f"created {path}; render it with: shaderworks render {path} -o {path}/out.png")
     return 0
 

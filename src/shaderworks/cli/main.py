@@ -666,8 +666,16 @@ def build_parser() -> argparse.ArgumentParser:
         "--port", type=port_option, default=8765, help="port on 127.0.0.1, 0..65535 (0: any free)"
     )
 
-    new = sub.add_parser("new", help="create a new two-pass project folder")
+    new = sub.add_parser("new", help="create a new project folder from a template")
     new.add_argument("name", help="folder to create")
+    new.add_argument(
+        "--template",
+        choices=("project", "shadertoy"),
+        default="project",
+        help="project: a lit sphere and a post-process pass (default); shadertoy: Shadertoy's "
+        "Buffer A-D (float targets that keep their previous frame) and Image, as mainImage "
+        "shaders reading iChannel0..3",
+    )
 
     gallery = sub.add_parser(
         "gallery", help="render every example project and write an HTML gallery page"

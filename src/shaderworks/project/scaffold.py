@@ -1,9 +1,14 @@
-"""``shaderworks new``: create a small, working, commented two-pass project.
+"""``shaderworks new``: create a small, working, commented project from a template.
 
-The files are package data under ``shaderworks/templates/new_project/``: a
-``shaderworks.toml`` and GLSL 330 core shaders. Pass 1 renders a lit sphere into the
-float target ``scene``; pass 2 is a fullscreen vignette that samples ``scene.color``
-(it has no vertex shader: the runtime supplies one with ``out vec2 uv``).
+The files are package data under ``shaderworks/templates/<folder>/`` (:data:`TEMPLATES`):
+
+* ``project`` (``new_project/``, the default): a ``shaderworks.toml`` and GLSL 330 core
+  shaders. Pass 1 renders a lit sphere into the float target ``scene``; pass 2 is a
+  fullscreen vignette that samples ``scene.color`` (it has no vertex shader: the runtime
+  supplies one with ``out vec2 uv``).
+* ``shadertoy`` (``shadertoy/``): Shadertoy's Buffer A-D and Image as passes. Each buffer
+  draws into a float (rgba32f) feedback target that keeps its previous frame; the image
+  pass reads the buffers as ``iChannel0..3``; every shader is a Shadertoy ``mainImage``.
 """
 
 from __future__ import annotations
@@ -15,12 +20,22 @@ from pathlib import Path
 from shaderworks.errors import InputError
 
 TEMPLATE = "new_project"
+TEMPLATES: dict[str, str] = {"project": TEMPLATE, "shadertoy": "shadertoy"}
+"""Template name (``shaderworks new --template NAME``) -> its folder under templates/."""
 _NAME_PLACEHOLDER = '"{{name}}"'
 
 
-def template_files() -> dict[str, str]:
-    """The scaffold's files: relative name -> text."""
-    folder = resources.files("shaderworks") / "templates" / TEMPLATE
+def template_files(template: str = "project") -> dict[str, str]:
+    """A template's files: relative name -> text."""
+    if template not in TEMPLATES:
+        from shaderworks.errors import did_you_mean
+
+        raise InputError(
+            f"unknown template {template!r}; accepted: {', '.join(TEMPLATES)}",
+            place="template",
+            hint=did_you_mean(template, list(TEMPLATES)),
+        )
+    folder = resources.files("shaderworks") / "templates" / TEMPLATES[template]
     return {
         entry.name: entry.read_text(encoding="utf-8")
         for entry in sorted(folder.iterdir(), key=lambda e: e.name)
@@ -28,14 +43,15 @@ def template_files() -> dict[str, str]:
     }
 
 
-def new_project(path: str | Path, name: str | None = None) -> Path:
-    """Write the two-pass starter project into ``path`` and return the folder.
+def new_project(path: str | Path, name: str | None = None, *, template: str = "project") -> Path:
+    """Write a starter project (:data:`TEMPLATES`) into ``path`` and return the folder.
 
     ``name`` goes into ``[project] name`` (default: the folder's name). The folder may
     exist if it is empty; anything else there is never overwritten.
 
     Raises:
-        InputError: ``path`` is a file or a non-empty folder, or ``name`` is empty.
+        InputError: ``path`` is a file or a non-empty folder, ``name`` is empty, or
+            ``template`` is not one of :data:`TEMPLATES`.
         OutputError: the files cannot be written (a read-only or full disk); nothing of
             the project is left behind.
     """
@@ -59,7 +75,7 @@ def new_project(path: str | Path, name: str | None = None) -> Path:
     name = folder.resolve().name if name is None else name
     if not name.strip():
         raise InputError("the project name is empty", place="name", hint="give e.g. my-shader")
-    files = template_files()
+    files = template_files(template)
     # All or nothing: the files are written into a hidden folder inside and moved into
     # place together; a failure (a full or read-only disk) leaves nothing half-made.
     with staged_folder(folder) as stage:
