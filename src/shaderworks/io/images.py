@@ -394,7 +394,7 @@ def read_png16(path: Path, channels: int) -> np.ndarray:
 
     The scanline filters work byte by byte on the byte ``bpp`` places back, so each of the
     ``bpp`` byte lanes of a pixel is an 8-bit grey picture with the same filters: Pillow
-    unfilters each lane, and the lanes are put back together here.
+    unfilters the lanes (as one picture), and they are put back together here.
     """
     raw = path.read_bytes()
     pos, chunks = 8, []
@@ -417,15 +417,18 @@ def read_png16(path: Path, channels: int) -> np.ndarray:
     if len(filtered) < stride * height:
         raise OSError("the PNG data ends early (truncated file)")
     rows = np.frombuffer(filtered, np.uint8, stride * height).reshape(height, stride)
-    lanes = np.empty((height, width, bpp), dtype=np.uint8)
-    for lane in range(bpp):
-        plain = np.concatenate([rows[:, :1], rows[:, 1 + lane :: bpp]], axis=1)
-        picture = Image.frombytes(
-            "L", (width, height), zlib.compress(plain.tobytes(), 0), "zip", "L"
-        )
-        lanes[:, :, lane] = np.asarray(picture)
-    values = lanes.view(">u2").reshape(height, width, channels)
-    return values.astype(np.float32) / 65535.0
+    # One grey picture of the bpp lanes stacked, each below a row of zeros stored unfiltered
+    # (what "the row above" is for a picture's first row): one decode unfilters them all.
+    stacked = np.zeros((bpp, height + 1, 1 + width), dtype=np.uint8)
+    stacked[:, 1:, 0] = rows[:, 0]
+    stacked[:, 1:, 1:] = rows[:, 1:].reshape(height, width, bpp).transpose(2, 0, 1)
+    picture = Image.frombytes(
+        "L", (width, bpp * (height + 1)), zlib.compress(stacked.tobytes(), 0), "zip", "L"
+    )
+    lanes = np.asarray(picture).reshape(bpp, height + 1, width)[:, 1:]
+    # big-endian samples: lane 2c holds channel c's high byte, lane 2c + 1 its low byte
+    values = (lanes[0::2].astype(np.uint16) << 8) | lanes[1::2]
+    return values.transpose(1, 2, 0).astype(np.float32) / np.float32(65535.0)
 
 
 def read_exr(path: str | Path) -> np.ndarray:
