@@ -493,3 +493,39 @@ void main() {
     np.testing.assert_allclose(np.load("out.npy")[0, 0], [50.2, 31, 70, 20], atol=1e-5)
     # the n-th --texture and --set u_tex<n> must not both give one sampler
     assert main([*argv, "--texture", "a.png", "--set", "u_tex0=b.png"]) == 2
+
+
+# -- projects -------------------------------------------------------------------------------
+
+
+def test_project_texture_table_mirror_and_uniform_options(tmp_path: Path, gl) -> None:
+    """``wrap = "mirror"`` in a ``[textures]`` table mirrors (it used to repeat), and a
+    ``[uniforms]`` sampler path takes the same ``:options`` as ``--set``."""
+    Image.fromarray(np.array([[0, 51, 153, 255]], dtype=np.uint8), "L").save(tmp_path / "r.png")
+    (tmp_path / "s.frag").write_text(
+        """#version 330 core
+uniform sampler2D mirrored;
+uniform sampler2D clamped;
+out vec4 color;
+void main() {
+    color = vec4(texture(mirrored, vec2(1.375, 0.5)).r, texture(clamped, vec2(1.375, 0.5)).r,
+                 0.0, 1.0);
+}
+"""
+    )
+    (tmp_path / "shaderworks.toml").write_text(
+        """[project]
+size = [1, 1]
+[textures.img]
+file = "r.png"
+wrap = "mirror"
+filter = "nearest"
+[uniforms]
+clamped = "r.png:wrap=clamp,filter=nearest"
+[[passes]]
+fragment = "s.frag"
+inputs = { mirrored = "img" }
+"""
+    )
+    got = sw.render_project(tmp_path)
+    np.testing.assert_allclose(got[0, 0, :2], [153 / 255, 1.0], atol=1e-6)
