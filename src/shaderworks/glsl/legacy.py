@@ -643,10 +643,10 @@ def _scan_body(tokens: list[str], offsets: list[int], constants: dict[str, Fract
     hold; others mark it unbounded. Both branches of an ``if`` count (an upper bound)."""
     fn = _Function()
     n = len(tokens)
-    # Open scopes: [kind, multiplier, offset of an uncountable loop around it or None].
+    # Open scopes: (kind, multiplier, offset of an uncountable loop around it or None).
     # "block": a { } body; "stmt": the one statement a for/while/else controls; "if": an
     # if's statement (an else may follow); "do": a do's statement (while (...); follows).
-    frames: list[list] = [["block", 1, None]]
+    frames: list[tuple[str, int, int | None]] = [("block", 1, None)]
 
     def record(at: int, end: int, mult: int, unbounded: int | None) -> None:
         for j in range(at, end):
@@ -668,7 +668,7 @@ def _scan_body(tokens: list[str], offsets: list[int], constants: dict[str, Fract
         while frames[-1][0] != "block":
             kind, mult, unbounded = frames.pop()
             if kind == "if" and i < n and tokens[i] == "else":
-                frames.append(["stmt", mult, unbounded])
+                frames.append(("stmt", mult, unbounded))
                 return i + 1
             if kind == "do" and i < n and tokens[i] == "while":
                 close = _close_paren(tokens, i + 1)
@@ -689,7 +689,7 @@ def _scan_body(tokens: list[str], offsets: list[int], constants: dict[str, Fract
                 frames.pop()
             i = finish(i + 1)
         elif token == "{":
-            frames.append(["block", mult, unbounded])
+            frames.append(("block", mult, unbounded))
             i += 1
         elif token in ("for", "while", "if", "switch") and i + 1 < n and tokens[i + 1] == "(":
             close = _close_paren(tokens, i + 1)
@@ -701,18 +701,18 @@ def _scan_body(tokens: list[str], offsets: list[int], constants: dict[str, Fract
                 else:
                     record(i + 2, close, mult * (trips + 1), unbounded)
                     mult *= trips
-                frames.append(["stmt", mult, unbounded])
+                frames.append(("stmt", mult, unbounded))
             elif token == "while":
                 unbounded = offsets[i] if unbounded is None else unbounded
                 record(i + 2, close, mult, unbounded)
-                frames.append(["stmt", mult, unbounded])
+                frames.append(("stmt", mult, unbounded))
             else:
                 record(i + 2, close, mult, unbounded)
                 if token == "if":
-                    frames.append(["if", mult, unbounded])
+                    frames.append(("if", mult, unbounded))
             i = close + 1
         elif token == "do":
-            frames.append(["do", mult, offsets[i] if unbounded is None else unbounded])
+            frames.append(("do", mult, offsets[i] if unbounded is None else unbounded))
             i += 1
         elif token == "else":  # stray: an if that was not recognised
             i += 1
@@ -1214,13 +1214,14 @@ def _guess_points(src: _Source) -> str:
     user = re.findall(r"\bvarying\s+(?!out\b)(?:in\s+)?(?:\w+\s+)*?\w+\s+(\w+)\s*\[", src.masked)
     for name in [*inputs, *user]:
         for m in _word(name).finditer(src.masked):
-            if problem:
-                break
+            if problem and problem.start() < m.start():
+                break  # the error names the first read past vertex 0
             found = _bracket_after(src.masked, m.end())
             index = src.masked[found[0] + 1 : found[1]].strip() if found else None
             if index == "0" or (name in user and (index is None or index == "")):
                 continue
             problem = m
+            break
     if problem:
         raise GLSLError(
             "the geometry shader reads more than vertex 0 of its input primitive, so the "
