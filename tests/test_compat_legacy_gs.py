@@ -480,7 +480,7 @@ def test_counted_loop_over_the_limits_is_refused_with_the_place() -> None:
 def test_array_varying_read_past_vertex_zero_needs_the_primitive(tmp_path: Path) -> None:
     with pytest.raises(GLSLError) as info:
         convert_program({"geometry": EXPLODE_GEOM}, source_name={"geometry": "explode.geom"})
-    assert info.value.place == "explode.geom:11"  # gl_PositionIn[i]
+    assert info.value.place == "explode.geom:8"  # normal[1], the first read past vertex 0
     assert "--primitive" in (info.value.hint or "")
 
 
@@ -535,7 +535,7 @@ def test_cli_flags_set_the_host_parameters(tmp_path: Path, capsys: pytest.Captur
     args = [
         "render", "-v", str(tmp_path / "flat.vert"), "-g", str(tmp_path / "corners.geom"),
         "-f", str(tmp_path / "white.frag"), "--mesh", str(tmp_path / "tri.obj"),
-        "--primitive", "triangles", "--output-primitive", "GL_POINTS",
+        "--primitive", "GL_TRIANGLES", "--output-primitive", "GL_POINTS",
         "--size", "31x31", "-o", str(out),
     ]  # fmt: skip
     assert cli_main(args) == 0, capsys.readouterr().err
@@ -548,6 +548,22 @@ def test_cli_flags_set_the_host_parameters(tmp_path: Path, capsys: pytest.Captur
                      "GL_TRIANGLES", "--output-primitive", "points"]) == 0  # fmt: skip
     text = capsys.readouterr().out
     assert "layout(triangles) in;" in text and "layout(points, max_vertices = 3) out;" in text
+    # GL_LINES_ADJACENCY_EXT: 4 vertices per primitive (shaderworks makes the adjacency
+    # primitives from the mesh's edges), so every vertex is a corner of some primitive
+    (tmp_path / "two.obj").write_text(TRIANGLE_OBJ + "v 0 0 0\nf 1 3 4\n")
+    args[args.index("--primitive") + 1] = "GL_LINES_ADJACENCY_EXT"
+    args[args.index("--mesh") + 1] = str(tmp_path / "two.obj")
+    assert cli_main(args) == 0, capsys.readouterr().err
+    assert lit_pixels(np.load(out)) == corner_pixels(31) | {(15, 15)}  # and (0, 0)
+    # an uncountable loop: convert-legacy and render say which max_vertices they chose, where
+    (tmp_path / "rays.geom").write_text(RAYS_GEOM)
+    assert cli_main(["convert-legacy", str(tmp_path / "rays.geom")]) == 0
+    err = capsys.readouterr().err
+    assert f"warning: {tmp_path / 'rays.geom'}:6: EmitVertex() runs in a loop" in err
+    assert "max_vertices = 256" in err and "--max-vertices" in err
+    args[args.index("-g") + 1] = str(tmp_path / "rays.geom")
+    assert cli_main([*args, "--set", "Rays=2"]) == 0
+    assert f"{tmp_path / 'rays.geom'}:6:" in capsys.readouterr().err
 
 
 def test_project_keys_set_the_host_parameters(tmp_path: Path, gl) -> None:

@@ -15,9 +15,12 @@ core`` (or the version of the other stages):
   same members by the stage that reads it (``gl_Color``, ``gl_FrontColorIn[i]`` ...).
 * ``gl_FragColor``/``gl_FragData[]`` become ``layout(location = 0)`` outputs and the old
   texture functions (``texture2D`` ...) the overloaded core ones.
-* An ``GL_EXT_geometry_shader4`` geometry shader gets ``layout(...) in;`` and
-  ``layout(..., max_vertices = N) out;`` from the draw primitive and a count of its
-  ``EmitVertex()`` calls; ``gl_PositionIn[i]`` becomes ``gl_in[i].gl_Position``.
+* A ``GL_EXT_geometry_shader4``/``GL_ARB_geometry_shader4`` geometry shader gets
+  ``layout(...) in;`` and ``layout(..., max_vertices = N) out;`` from the draw primitive
+  and a count of its ``EmitVertex()`` calls (times the trip counts of loops with constant
+  bounds; where a loop cannot be counted, the most GL allows for its outputs, with a
+  note); ``gl_PositionIn[i]`` becomes ``gl_in[i].gl_Position``, an array ``varying``
+  (``varying vec3 n[];``, no ``in``) an input and a plain one an output.
 * Calls to ``noise1..noise4`` in any stage, legacy or not, are renamed ``sw_noise1..4``
   and our own simplex noise (``shaders/legacy/*.glsl``) is injected.
 
@@ -545,11 +548,8 @@ _CODE_TOKEN = re.compile(
     r"[A-Za-z_]\w*|0[xX][0-9a-fA-F]+[uU]?|(?:\d+\.?\d*|\.\d+)(?:[eE][-+]?\d+)?[uUfF]?"
     r"|\+\+|--|[-+*/<>=!]=|&&|\|\||\S"
 )
-_LOOP_WORDS = frozenset({"for", "while", "do"})
 # Words followed by `(` that are no function calls.
 _NOT_CALLS = frozenset({"for", "while", "do", "if", "else", "switch", "return", "case"})
-# Trip counts past this are not worth counting exactly (max_vertices is at most 1024).
-_MAX_TRIPS = 1 << 20
 
 
 @dataclass
@@ -825,7 +825,7 @@ def _trip_count(header: list[str], constants: dict[str, Fraction]) -> int | None
         trips = math.ceil(distance) + (1 if floating and distance.denominator == 1 else 0)
     else:
         trips = math.floor(distance) + 1
-    return trips if trips <= _MAX_TRIPS else None
+    return trips
 
 
 def _evaluate(tokens: list[str], constants: dict[str, Fraction]) -> Fraction | None:
@@ -1186,7 +1186,9 @@ def _geometry_layout(
             if count > max_output_vertices:
                 emit = src.find(_EMIT_RE)
                 raise GLSLError(
-                    f"the geometry shader emits up to {count} vertices per invocation "
+                    "the geometry shader emits "
+                    f"{f'up to {count}' if count < 10**9 else 'over a billion'} vertices per "
+                    "invocation "
                     f"(counted from its EmitVertex() calls and loop bounds), more than the "
                     f"{max_output_vertices} GL_MAX_GEOMETRY_OUTPUT_VERTICES allows",
                     hint="emit fewer vertices per input primitive (split the work over "
