@@ -27,7 +27,7 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "shaderworks"
 
 # Targets named by their first component below shaderworks; "" is the package itself.
-_ABOVE_GL = {"api", "project", "cli", "preview", "gallery", "gui", ""}
+_ABOVE_GL = {"api", "explain", "project", "cli", "preview", "gallery", "gui", ""}
 _ABOVE_SCENE = _ABOVE_GL | {"gl", "noise", "rng"}
 FORBIDDEN: dict[str, set[str]] = {
     "glsl": _ABOVE_SCENE,

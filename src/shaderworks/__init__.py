@@ -27,6 +27,7 @@ __all__ = [
     "GLWorker",
     "ProcessGLWorker",
     "gl_session",
+    "explain_shader",
 ]
 
 from shaderworks import hooks as _hooks
@@ -34,6 +35,7 @@ from shaderworks.errors import GLSLError, ShaderworksError
 
 if TYPE_CHECKING:
     from shaderworks.api import capture, check, load_mesh, render
+    from shaderworks.explain import explain_shader
     from shaderworks.gl import gl_session
     from shaderworks.gl.worker import GLWorker, ProcessGLWorker
     from shaderworks.project.runner import load_project, render_project
@@ -54,6 +56,7 @@ _LAZY = {
     "GLWorker": "shaderworks.gl.worker",
     "ProcessGLWorker": "shaderworks.gl.worker",
     "gl_session": "shaderworks.gl",
+    "explain_shader": "shaderworks.explain",
 }
 
 

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import re
 import sys
 from pathlib import Path
 from typing import TYPE_CHECKING, cast
@@ -337,6 +338,43 @@ def cmd_check(args: argparse.Namespace) -> int:
     return 0
 
 
+_STAGE_SECTION = re.compile(r"^\s*#\s*if(?:def)?\b.*\b(VERTEX|GEOMETRY|FRAGMENT)_SHADER\b", re.M)
+
+
+def _doctor_shader(args: argparse.Namespace) -> int:
+    from shaderworks.explain import explain_shader
+    from shaderworks.glsl.source import load_source
+
+    stages: dict[str, str | None] = {
+        "vertex": args.vertex,
+        "geometry": args.geometry,
+        "fragment": args.fragment,
+    }
+    shader = None
+    if args.shader:
+        source = load_source(args.shader, label="--shader")
+        if _STAGE_SECTION.search(source.text):
+            shader = args.shader
+        else:
+            stage = _guess_stage(Path(args.shader), source.text)
+            if stages[stage]:
+                raise InputError(
+                    f"--shader {args.shader} is a {stage} shader, and --{stage} is given too",
+                    hint=f"give one {stage} shader",
+                )
+            stages[stage] = args.shader
+    report = explain_shader(
+        stages["vertex"],
+        stages["fragment"],
+        stages["geometry"],
+        shader=shader,
+        uniforms=parse_sets(args.sets),
+        defines=parse_defines(args.defines),
+    )
+    print(report.text())
+    return 0
+
+
 def _check_channels(compiled: CompiledProgram, args: argparse.Namespace) -> list[str]:
     """check --channelN FILE: the shader samples iChannelN and the file loads as its texture;
     one line per channel to print."""
@@ -361,6 +399,9 @@ def _check_channels(compiled: CompiledProgram, args: argparse.Namespace) -> list
 
 def cmd_doctor(args: argparse.Namespace) -> int:
     import platform
+
+    if args.shader or args.vertex or args.geometry or args.fragment:
+        return _doctor_shader(args)
 
     from shaderworks.gl.context import capabilities, moderngl_version
 
@@ -395,7 +436,8 @@ def _guess_stage(path: Path, text: str) -> StageName:
             return stage
     if "EmitVertex" in text or "gl_PositionIn" in text:
         return "geometry"
-    if "gl_FragColor" in text or "gl_FragData" in text or "gl_FragCoord" in text:
+    fragment_words = ("gl_FragColor", "gl_FragData", "gl_FragCoord", "mainImage", "discard")
+    if any(word in text for word in fragment_words):
         return "fragment"
     return "vertex"
 
@@ -428,6 +470,7 @@ def cmd_convert_legacy(args: argparse.Namespace) -> int:
         max_vertices=args.max_vertices,
         source_name={stage: source.name},
     )
+    legacy.warn_notes(converted[stage], pre.origin, source.name)  # e.g. max_vertices chosen
     sys.stdout.write(converted[stage].text)
     return 0
 

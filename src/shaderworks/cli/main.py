@@ -350,9 +350,16 @@ def uniform_values(args: argparse.Namespace) -> dict[str, str]:
 
 
 def parse_primitive(text: str) -> str:
-    """A draw primitive, any case; unknown names get a did-you-mean (argparse has none)."""
+    """A draw primitive, any case, also as the legacy host names a GL_EXT_geometry_shader4
+    program sets GL_GEOMETRY_INPUT_TYPE with (``GL_TRIANGLES``, ``GL_LINES_ADJACENCY_EXT``);
+    unknown names get a did-you-mean (argparse has none)."""
+    from shaderworks.glsl.legacy import normalize_primitive
     from shaderworks.scene.primitives import check_primitive
 
+    if text.strip().upper().startswith("GL_"):
+        # an unknown GL_ name falls through: check_primitive says so, with a did-you-mean
+        with contextlib.suppress(ShaderworksError):
+            text = normalize_primitive(text)
     return check_primitive(text, place="--primitive")
 
 
@@ -376,7 +383,8 @@ def _add_shader_options(parser: argparse.ArgumentParser) -> None:
         type=parse_primitive,
         choices=vocabulary.PRIMITIVES,
         metavar="NAME",
-        help="draw primitive: " + ", ".join(vocabulary.PRIMITIVES) + " (default triangles)",
+        help="draw primitive: " + ", ".join(vocabulary.PRIMITIVES) + " (default triangles); "
+        "for a legacy geometry shader also its GL_GEOMETRY_INPUT_TYPE (GL_TRIANGLES ... accepted)",
     )
     group.add_argument(
         "--output-primitive",
@@ -390,8 +398,8 @@ def _add_shader_options(parser: argparse.ArgumentParser) -> None:
         "--max-vertices",
         type=_max_vertices(),
         metavar="N",
-        help="legacy geometry shaders: GL_GEOMETRY_VERTICES_OUT (counted from EmitVertex() "
-        "calls in straight-line code when omitted)",
+        help="legacy geometry shaders: GL_GEOMETRY_VERTICES_OUT (when omitted: counted from "
+        "EmitVertex() calls and constant loop bounds, or the most GL allows, with a note)",
     )
 
 
@@ -495,7 +503,35 @@ def build_parser() -> argparse.ArgumentParser:
     _add_shader_options(check)
     _add_channel_options(check)
 
-    sub.add_parser("doctor", help="show the OpenGL renderer, version and limits")
+    doctor = sub.add_parser(
+        "doctor",
+        help="show the OpenGL renderer, version and limits; with --shader, what a shader receives",
+        description="Without shaders: the OpenGL renderer, version and limits. With --shader "
+        "FILE (or -v/-g/-f): which conventions the shader follows (Shadertoy, glslViewer, "
+        "GLSL ES, LearnOpenGL, the lecture's, legacy GLSL) and where every active uniform and "
+        "vertex attribute gets its value (fed by shaderworks, --set, @ui default, or nothing: "
+        "0), so a blank picture explains itself.",
+    )
+    doctor.add_argument(
+        "--shader",
+        metavar="FILE",
+        help="a shader file: stage sections (#ifdef VERTEX_SHADER ...) or one stage, told by "
+        "its suffix (.vert/.geom/.frag) or its code",
+    )
+    doctor.add_argument("--vertex", "-v", metavar="FILE", help="vertex shader")
+    doctor.add_argument("--geometry", "-g", metavar="FILE", help="geometry shader")
+    doctor.add_argument("--fragment", "-f", metavar="FILE", help="fragment shader")
+    doctor.add_argument(
+        "-D", dest="defines", action="append", default=[], metavar="NAME[=VALUE]", help="#define"
+    )
+    doctor.add_argument(
+        "--set",
+        dest="sets",
+        action="append",
+        default=[],
+        metavar="NAME=VALUE",
+        help="a uniform value you would give render (shown as set)",
+    )
 
     convert = sub.add_parser(
         "convert-legacy", help="print the modern GLSL that a legacy shader is up-converted to"
