@@ -399,16 +399,22 @@ def test_std140_offsets_match_the_driver() -> None:
     assert declared.size == compiled.program["Many"].size
 
 
+def _leave_matrices_bound() -> None:
+    """Draw with a filled Matrices block at binding point 0 (projection[0][0] is not 0)."""
+    sw.render(CUBE_VERTEX_BLOCK, CUBE_FRAGMENT, mesh="cube", size=(8, 8))
+
+
 def test_struct_member_block_is_left_alone_with_a_warning() -> None:
     source = """#version 330 core
 struct Lamp { vec3 position; float power; };
 layout(std140) uniform Matrices { Lamp lamp; mat4 view; };
 out vec4 c;
-void main() { c = vec4(view[3][2], lamp.power, 0.0, 1.0); }
+void main() { c = vec4(view[3][2], lamp.power, lamp.position.x, 1.0); }
 """
+    _leave_matrices_bound()
     with pytest.warns(UserWarning, match=r"'Matrices' has a struct member 'lamp'.*view\) stay 0"):
         image = sw.render(fragment=source, size=(2, 2), camera="eye=0,0,3;target=0,0,0")
-    assert np.all(image[..., 0] == 0.0)
+    assert np.all(image[..., :3] == 0.0)
 
 
 def test_block_buffer_is_reused_across_frames() -> None:
@@ -660,3 +666,33 @@ def test_engine_uniform_names(name: str, glsl_type: str, kind: str) -> None:
         lights=[Light(position=(0.5, 3.0, -1.0))],
     )
     np.testing.assert_allclose(image[0, :count, 0], _expected_value(kind), rtol=1e-5, atol=1e-6)
+
+
+def test_block_bindings_and_unfed_blocks() -> None:
+    """A block's own layout(binding = N) is kept, another filled block gets a point no other
+    block uses, and a block of the user's own names reads zeros whatever was bound before."""
+    from shaderworks.gl.blocks import fed_block_members
+    from shaderworks.gl.program import build_program, request_from
+
+    fragment = """#version 420 core
+layout(std140, binding = 3) uniform Matrices { mat4 projection; mat4 view; };
+layout(std140) uniform Clock { float time; };
+layout(std140) uniform Mine { vec4 tint; };
+out vec4 colour;
+void main() { colour = vec4(view[3][2], projection[3][2], time, tint.x + 1.0); }
+"""
+    _leave_matrices_bound()  # at point 0, where Mine sits
+    image = sw.render(fragment=fragment, size=(4, 4), camera="eye=0,0,5;target=0,0,0", time=0.25)
+    near, far = 0.1, 100.0
+    np.testing.assert_allclose(
+        image[0, 0], [-5.0, 2.0 * far * near / (near - far), 0.25, 1.0], rtol=1e-6
+    )
+    program = build_program(request_from(fragment=fragment)).program
+    points = {name: program[name].binding for name in ("Matrices", "Clock", "Mine")}
+    assert points["Matrices"] == 3 and points["Clock"] not in (0, 3) and points["Mine"] == 0
+    compiled = build_program(request_from(fragment=fragment))
+    assert sorted(fed_block_members(compiled)) == [
+        ("Clock", "time"),
+        ("Matrices", "projection"),
+        ("Matrices", "view"),
+    ]

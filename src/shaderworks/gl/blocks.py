@@ -355,3 +355,11 @@ def feed_uniform_blocks(compiled: CompiledProgram, matrices: FrameMatrices) -> N
             feed.buffer.write(written)
             feed.written = written
         feed.buffer.bind_to_uniform_block(feed.binding)
+
+
+def fed_block_members(compiled: CompiledProgram) -> list[tuple[str, str]]:
+    """(block, member) for every block member this program gets from the frame, in order
+    (for reports such as ``shaderworks doctor --shader``)."""
+    return [
+        (feed.name, member.name) for feed in block_plan(compiled).feeds for member in feed.members
+    ]
