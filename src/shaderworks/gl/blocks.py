@@ -179,7 +179,7 @@ def _declarations(compiled: CompiledProgram) -> dict[str, BlockDeclaration]:
 
 
 def _warn(message: str) -> None:
-    warnings.warn(message, stacklevel=5)  # at the caller of render / Renderer.frame
+    warnings.warn(message, stacklevel=5)  # the draw that first uses the program
 
 
 def _fed_members(
@@ -280,7 +280,8 @@ def block_plan(compiled: CompiledProgram) -> BlockPlan:
                 continue
             members = _fed_members(compiled, declaration)
             if members is not None:
-                chosen.append((name, members, declaration.binding or -1))
+                explicit = declaration.binding
+                chosen.append((name, members, -1 if explicit is None else explicit))
         ours = {name for name, _, _ in chosen}
         # binding points: a block's own layout(binding = N) stays; the others get points no
         # other block of the program uses (GL starts them all at 0)
