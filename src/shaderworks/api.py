@@ -143,6 +143,7 @@ class DrawOptions(TypedDict, total=False):
     output_primitive: str | None
     max_vertices: int | None
     project_root: Path | None
+    include_dirs: Sequence[str | os.PathLike[str]]
 
 
 DRAW_OPTIONS: tuple[str, ...] = tuple(DrawOptions.__annotations__)
@@ -173,6 +174,7 @@ def make_draw(
     output_primitive: str | None = None,
     max_vertices: int | None = None,
     project_root: Path | None = None,
+    include_dirs: Sequence[str | os.PathLike[str]] = (),
     need_fragment: bool = True,
     camera_place: str = "camera",
 ) -> DrawSpec:
@@ -187,7 +189,9 @@ def make_draw(
     built-in uniforms report. ``clear``: RGBA or None (keep). ``depth_test`` (default: on
     unless fragment-only), ``cull``, ``blend``, ``point_size``: pipeline state.
     ``output_primitive`` and ``max_vertices``: for legacy geometry shaders. ``varyings``:
-    outputs to capture. ``project_root``: where quoted ``#include``s may reach.
+    outputs to capture. ``project_root``: where quoted ``#include``s may reach (none: they
+    reach anywhere, relative to the including file). ``include_dirs``: folders quoted
+    ``#include``s are also looked up in (the CLI's ``-I``).
     ``camera_place`` names the camera option in messages (the CLI passes ``--camera``).
     """
     from shaderworks.scene.primitives import check_primitive
@@ -217,6 +221,7 @@ def make_draw(
         output_primitive=output_primitive,
         max_vertices=max_vertices,
         need_fragment=need_fragment,
+        include_dirs=_include_dirs(include_dirs),
     )
     if request.geometry is None and (output_primitive is not None or max_vertices is not None):
         given = "output_primitive" if output_primitive is not None else "max_vertices"
@@ -254,6 +259,28 @@ def make_draw(
         time=time,
         frame=frame,
     )
+
+
+def _include_dirs(value: object) -> tuple[Path, ...]:
+    if isinstance(value, (str, os.PathLike)):
+        value = [value]  # one folder given bare: not its characters one by one
+    if not isinstance(value, (list, tuple)):
+        raise InputError(
+            f"include_dirs: expected a list of folders, got {type(value).__name__}",
+            hint='write include_dirs=["lib"]',
+        )
+    folders = []
+    for item in value:
+        if not isinstance(item, (str, os.PathLike)):
+            raise InputError(f"include_dirs: expected folder paths, got {item!r}")
+        folder = Path(item)
+        if not folder.is_dir():
+            raise InputError(
+                f"include folder {str(folder)!r} is not a folder",
+                hint="give an existing folder (-I DIR) that holds the included files",
+            )
+        folders.append(folder)
+    return tuple(folders)
 
 
 def _mapping(value: object, name: str) -> Mapping[str, object] | None:

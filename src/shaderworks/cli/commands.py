@@ -72,6 +72,7 @@ def _draw_from_args(args: argparse.Namespace):  # noqa: ANN202
         size=args.size or DEFAULT_SIZE,
         uniforms=uniform_values(args),
         defines=parse_defines(args.defines),
+        include_dirs=args.include_dirs,
         primitive=args.primitive,
         camera=args.camera,
         camera_place="--camera",
@@ -101,7 +102,7 @@ def eight_bit_output(output: Path) -> bool:
 
 
 # render options that describe a single draw; a project file describes its passes itself
-_DRAW_OPTIONS = {
+_DRAW_OPTIONS: dict[str, object] = {
     "vertex": None,
     "geometry": None,
     "fragment": None,
@@ -115,6 +116,7 @@ _DRAW_OPTIONS = {
     "clear": "0,0,0,0",
     "point_size": 1.0,
     "time": 0.0,
+    "include_dirs": [],
 }
 
 
@@ -320,6 +322,7 @@ def cmd_check(args: argparse.Namespace) -> int:
         args.geometry,
         shader=args.shader,
         defines=parse_defines(args.defines),
+        include_dirs=args.include_dirs,
         primitive=args.primitive,
         output_primitive=args.output_primitive,
         max_vertices=args.max_vertices,
@@ -370,6 +373,7 @@ def _doctor_shader(args: argparse.Namespace) -> int:
         shader=shader,
         uniforms=parse_sets(args.sets),
         defines=parse_defines(args.defines),
+        include_dirs=args.include_dirs,
     )
     print(report.text())
     return 0

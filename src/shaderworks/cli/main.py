@@ -363,6 +363,17 @@ def parse_primitive(text: str) -> str:
     return check_primitive(text, place="--primitive")
 
 
+def _add_include_option(group: argparse._ActionsContainer) -> None:
+    group.add_argument(
+        "-I",
+        dest="include_dirs",
+        action="append",
+        default=[],
+        metavar="DIR",
+        help='a folder quoted #includes are also looked up in (e.g. -I . for "lygia/...")',
+    )
+
+
 def _add_shader_options(parser: argparse.ArgumentParser) -> None:
     group = parser.add_argument_group("shaders (a path or GLSL text each)")
     group.add_argument("--vertex", "-v", metavar="FILE", help="vertex shader")
@@ -377,6 +388,7 @@ def _add_shader_options(parser: argparse.ArgumentParser) -> None:
     group.add_argument(
         "-D", dest="defines", action="append", default=[], metavar="NAME[=VALUE]", help="#define"
     )
+    _add_include_option(group)
     group.add_argument(
         "--primitive",
         default="triangles",
@@ -524,6 +536,7 @@ def build_parser() -> argparse.ArgumentParser:
     doctor.add_argument(
         "-D", dest="defines", action="append", default=[], metavar="NAME[=VALUE]", help="#define"
     )
+    _add_include_option(doctor)
     doctor.add_argument(
         "--set",
         dest="sets",

@@ -130,6 +130,7 @@ class ProgramRequest:
     output_primitive: str | None = None
     max_vertices: int | None = None
     need_fragment: bool = True
+    include_dirs: tuple[Path, ...] = ()  # -I folders quoted includes are looked up in
 
     def key(self) -> tuple[object, ...]:
         def text(src: ShaderSource | None) -> tuple[str, str, str] | None:
@@ -147,6 +148,7 @@ class ProgramRequest:
             self.output_primitive,
             self.max_vertices,
             self.need_fragment,
+            tuple(str(d.resolve()) for d in self.include_dirs),
         )
 
 
@@ -301,6 +303,7 @@ def prepare_stages(
             defines=defines,
             project_root=request.project_root,
             extensions=extensions,
+            include_dirs=request.include_dirs,
         )
 
     pre = {stage: run_preprocessor(stage, src) for stage, src in given.items()}
@@ -627,6 +630,7 @@ def request_from(
     output_primitive: str | None = None,
     max_vertices: int | None = None,
     need_fragment: bool = True,
+    include_dirs: Sequence[str | os.PathLike[str]] = (),
 ) -> ProgramRequest:
     """Build a :class:`ProgramRequest` from paths or GLSL text."""
     from shaderworks.glsl.source import load_source
@@ -658,4 +662,5 @@ def request_from(
         output_primitive=output_primitive,
         max_vertices=max_vertices,
         need_fragment=need_fragment,
+        include_dirs=tuple(Path(d) for d in include_dirs),
     )

@@ -12,7 +12,7 @@ import os
 import re
 import stat as stat_mode
 from collections import OrderedDict
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -288,9 +288,15 @@ class _Expander:
         project_root: Path | None,
         main: ShaderSource,
         macros: dict[str, Macro],
+        include_dirs: Sequence[Path] = (),
     ) -> None:
         self.library = library_root().resolve()
+        # A project confines its includes to its folder (it travels, and the studio serves
+        # it); a loose shader file reaches like a C compiler's does: relative to the
+        # including file, then the -I folders (lygia's examples include "../lygia/...").
+        self.confined = project_root is not None
         self.project_root = (project_root or main.folder).resolve()
+        self.include_dirs = [Path(d).resolve() for d in include_dirs]
         self.seen: set[Path] = set()
         self.files: list[str] = [main.name]
         self.paths: list[Path] = []
@@ -307,12 +313,14 @@ class _Expander:
         else:
             if including is not None:
                 candidates.append(including.parent / target)
+            candidates += [folder / target for folder in self.include_dirs]
             candidates.append(self.project_root / target)
             candidates.append(self.library / target)
         misnamed: tuple[Path, str] | None = None  # a candidate that exists but is no file
-        for candidate in candidates:
+        roots = [self.project_root, self.library, *self.include_dirs]
+        for candidate in dict.fromkeys(candidates):
             resolved = candidate.resolve()
-            if not _within(resolved, [self.project_root, self.library]):
+            if self.confined and not _within(resolved, roots):
                 raise GLSLError(
                     f'#include "{target}" leaves the project and library folders',
                     place=place,
@@ -338,7 +346,8 @@ class _Expander:
         raise GLSLError(
             f"cannot find included file {target!r}",
             place=place,
-            hint=f"looked in: {looked}; built-in files are included as <shaderworks/...>",
+            hint=f"looked in: {looked}; add the folder that holds it with -I DIR "
+            "(include_dirs=); built-in files are included as <shaderworks/...>",
         )
 
     def frame(self, text: str, name: str, path: Path | None) -> _Frame:
@@ -524,6 +533,7 @@ def preprocess(
     defines: Mapping[str, object] | None = None,
     project_root: Path | None = None,
     extensions: Iterable[str] = (),
+    include_dirs: Sequence[Path] = (),
 ) -> Preprocessed:
     """Resolve the includes of active code; inject the stage define and ``-D`` defines.
 
@@ -532,6 +542,11 @@ def preprocess(
     driver supports (their macros are defined). The injected lines go after ``#version`` and
     the header's ``#extension`` lines. No ``#include`` is left in the text, not even in a
     comment or an inactive block, for moderngl would try to resolve it.
+
+    A quoted ``#include`` is looked up beside the including file, then in ``include_dirs``
+    (``-I``), then in ``project_root`` (default: the main file's folder), then in the
+    library. With a ``project_root``, no include may leave it (or the library, or an
+    ``include_dirs`` folder); a loose file's includes may reach anywhere.
     """
     injected = []
     if stage is not None:
@@ -545,7 +560,7 @@ def preprocess(
     version, profile, _ = version_of(head)
     macros = predefined_macros(version, profile, extensions)
     macros.update((key, object_macro(value)) for key, value in known.items())
-    expander = _Expander(project_root, source, macros)
+    expander = _Expander(project_root, source, macros, include_dirs)
     if source.path is not None:
         expander.seen.add(source.path)
     expander.expand(source)
