@@ -4,6 +4,8 @@ statements everywhere, and a clear error for stages of different versions."""
 
 from __future__ import annotations
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -247,3 +249,23 @@ void main() {
     assert detect(legacy).evidence_of("legacy") == ("gl_ModelViewProjectionMatrix", "gl_Vertex")
     # the legacy stage's own words, and no Shadertoy main in a vertex shader
     assert not detect("void mainImage(out vec4 c, in vec2 p) {}", stage="vertex").found
+
+
+@pytest.mark.parametrize("version", ["100", "300 es"])
+def test_an_es_shaders_own_line_directive_maps_errors_to_its_lines(
+    tmp_path: Path, version: str
+) -> None:
+    """Mesa numbers ES like GLSL 3.30 (after ``#line 20`` the next line is 20, not 21); the
+    error is still shown at the file's own line of the mistake."""
+    out = "" if version == "100" else "out vec4 c;\n"
+    write = "gl_FragColor" if version == "100" else "c"
+    shader = tmp_path / "lined.frag"
+    shader.write_text(
+        f"#version {version}\nprecision mediump float;\n{out}#line 20\n"
+        f"void main() {{ {write} = vec4(undefined_name); }}\n",
+        encoding="utf-8",
+    )
+    with pytest.raises(GLSLError) as info:
+        sw.check(fragment=shader)
+    line = 4 if version == "100" else 5  # the line of `void main`
+    assert f"{shader.name}:{line}:" in str(info.value), str(info.value)

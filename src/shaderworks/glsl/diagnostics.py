@@ -131,13 +131,16 @@ def reported_lines(text: str) -> Callable[[int, int], int | None]:
     """A function (source number, line the driver reported) -> line of ``text`` (1-based).
 
     The driver numbers lines as ``#line`` directives in the compiled text say: a shader's
-    own ``#line 100`` makes the next line 100 (GLSL 3.30 and later) or 101 (GLSL 1.10 to
-    1.50). Undoing that lets the line map find the user's file and line again.
+    own ``#line 100`` makes the next line 100 (GLSL 3.30 and later, GLSL ES) or 101 (GLSL
+    1.10 to 1.50). Undoing that lets the line map find the user's file and line again.
     """
     from shaderworks.glsl.preprocessor import mask
 
     version_match = _VERSION.search(text)
     version = int(version_match.group(1)) if version_match else 110
+    # Mesa numbers GLSL ES (100 and 3x0 es) like desktop 3.30: "#line N" makes the next line N
+    if version == 100 or re.search(r"#\s*version\s+\d+\s+es\b", text[:4096]):
+        version = 330
     table: dict[tuple[int, int], int] = {}
     source, current, renumbered = 0, 1, False
     for index, code in enumerate(mask(text).splitlines(), start=1):
