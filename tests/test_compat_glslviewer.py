@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import shaderworks as sw
-from shaderworks.errors import InputError
+from shaderworks.errors import InputError, UniformError
 from shaderworks.project.multipass import Multipass, scan
 
 W, H = 8, 4
@@ -204,3 +204,34 @@ def test_cli_detects_and_forces_glslviewer_mode(
 def test_options_glslviewer_does_not_use_are_refused(gl) -> None:
     with pytest.raises(InputError, match="blend"):
         sw.render(fragment=TWO_BUFFERS, size=(W, H), blend="additive")
+
+
+def test_a_texture_used_by_one_buffer_only(tmp_path: Path, gl, recwarn) -> None:
+    """u_tex0 is declared for every variant but used by BUFFER_0 alone: bound there, and no
+    "declared but not used" warning from the passes that do not use it."""
+    from PIL import Image
+
+    picture = np.zeros((H, W, 3), np.uint8)
+    picture[..., 0] = np.arange(W, dtype=np.uint8)[None, :] * 16
+    Image.fromarray(picture).save(tmp_path / "tex.png")
+    shader = """
+uniform sampler2D u_tex0;
+uniform sampler2D u_buffer0;
+uniform vec2 u_resolution;
+void main() {
+    vec2 st = gl_FragCoord.xy / u_resolution;
+#ifdef BUFFER_0
+    gl_FragColor = texture2D(u_tex0, st);
+#else
+    gl_FragColor = texture2D(u_buffer0, st) * 2.0;
+#endif
+}
+"""
+    got = np.asarray(
+        sw.render(fragment=shader, size=(W, H), uniforms={"u_tex0": str(tmp_path / "tex.png")})
+    )
+    np.testing.assert_allclose(got[..., 0], picture[..., 0] / 255.0 * 2, atol=1e-6)
+    assert not [w for w in recwarn if "declared but not used" in str(w.message)]
+    with pytest.raises(UniformError, match="u_tx0") as info:
+        sw.render(fragment=shader, size=(W, H), uniforms={"u_tx0": "tex.png"})
+    assert "u_tex0" in (info.value.hint or "")

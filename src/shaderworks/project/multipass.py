@@ -370,6 +370,7 @@ def glslviewer_runner(
         sources=sources,
     )
     runner.start_time = start_time
+    runner.active_uniforms_only = True  # u_tex0 may be used by one buffer's variant only
     main = next(p for p in project.passes if p.name == "main")
     if vertex_source is not None:
         model = mesh_object if mesh_object is not None else runner.mesh(main)

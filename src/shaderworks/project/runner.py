@@ -144,6 +144,9 @@ class ProjectRunner:
         self.project = project
         self.sources = dict(sources or {})
         self.start_time = 0.0  # the time of frame 0 (frame i: start_time + i / fps)
+        # values for uniforms a pass declares but does not use go unsaid (no warning): for
+        # passes compiled from one file with different defines (glslViewer's)
+        self.active_uniforms_only = False
         if uniforms is not None and not isinstance(uniforms, Mapping):
             raise UniformError(
                 f"expected a mapping of uniform names to values, got {type(uniforms).__name__}",
@@ -282,10 +285,8 @@ class ProjectRunner:
         """Compile every pass and check the project's uniforms against the shaders."""
         for render_pass in self.project.passes:
             self.program(render_pass)
-        self.check_uniform_names(
-            {**self.project.uniforms, **self.extra_uniforms},
-            place=f"{self.project.file}: [uniforms]",
-        )
+        self.check_uniform_names(self.project.uniforms, place=f"{self.project.file}: [uniforms]")
+        self.check_uniform_names(self.extra_uniforms, place=self.uniforms_place)
         return [p.name for p in self.project.passes]
 
     def check_uniform_names(self, values: Mapping[str, object], *, place: str) -> None:
@@ -503,6 +504,8 @@ class ProjectRunner:
             ("--set", self.extra_uniforms),
         ):
             for name, value in table.items():
+                if self.active_uniforms_only and not _active(compiled, name):
+                    continue  # declared for another variant of the same file
                 if name.split("[")[0].split(".")[0] in compiled.declared:
                     values[name] = value
                     places[name] = (
@@ -683,6 +686,12 @@ class ProjectRunner:
         """Run frame ``index`` and return the output image, float32 (H, W, 4)."""
         self.run_frame(index, fps=fps)
         return self.read()
+
+
+def _active(compiled: CompiledProgram, name: str) -> bool:
+    """Whether uniform ``name`` (``"a"``, ``"s.member"``, ``"a[2]"``) is active in ``compiled``."""
+    base = compiled.renamed.get(name, name).split("[")[0].split(".")[0]
+    return any(key == base or key.startswith((base + ".", base + "[")) for key in compiled.uniforms)
 
 
 def _placed(exc: InputError, place: str) -> InputError:
