@@ -235,3 +235,26 @@ void main() {
     with pytest.raises(UniformError, match="u_tx0") as info:
         sw.render(fragment=shader, size=(W, H), uniforms={"u_tx0": "tex.png"})
     assert "u_tex0" in (info.value.hint or "")
+
+
+def test_a_buffer_reading_a_later_one_gets_its_previous_frame(gl) -> None:
+    """BUFFER_0 reads u_buffer1, drawn after it: last frame's (zeros on frame 0)."""
+    shader = """
+uniform vec2 u_resolution;
+uniform sampler2D u_buffer0;
+uniform sampler2D u_buffer1;
+void main() {
+    vec2 st = gl_FragCoord.xy / u_resolution;
+#if defined(BUFFER_0)
+    gl_FragColor = texture2D(u_buffer1, st) + vec4(0.125, 0.0, 0.0, 0.25);
+#elif defined(BUFFER_1)
+    gl_FragColor = texture2D(u_buffer0, st);
+#else
+    gl_FragColor = texture2D(u_buffer0, st);
+#endif
+}
+"""
+    for frame in range(4):
+        got = np.asarray(sw.render(fragment=shader, size=(W, H), frame=frame))
+        np.testing.assert_array_equal(got[..., 0], np.full((H, W), 0.125 * (frame + 1)))
+        np.testing.assert_array_equal(got[..., 3], np.full((H, W), 0.25 * (frame + 1)))
