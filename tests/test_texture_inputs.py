@@ -529,3 +529,19 @@ inputs = { mirrored = "img" }
     )
     got = sw.render_project(tmp_path)
     np.testing.assert_allclose(got[0, 0, :2], [153 / 255, 1.0], atol=1e-6)
+
+
+def test_cube_map_filters_across_face_edges(tmp_path: Path, gl) -> None:
+    from shaderworks.gl.context import get_context
+
+    if "GL_ARB_seamless_cubemap_per_texture" not in get_context().extensions:
+        pytest.skip("the driver cannot filter one cube map across its face edges")
+    folder = tmp_path / "sky"
+    folder.mkdir()
+    for i, word in enumerate(FACE_NAMINGS["px"]):
+        grey = np.full((2, 2), 40 * i + 20, dtype=np.uint8)
+        Image.fromarray(grey, "L").save(folder / f"{word}.png")
+    # just inside +x next to its edge with +z: half +x (20), half +z (180), not +x alone.
+    # (llvmpipe filters across edges even without the per-texture switch; a GPU does not)
+    got = sample_cube(str(folder), np.array([[1.0, 0.0, 0.999]]))
+    assert got[0, 0] == pytest.approx((20 + 180) / 2 / 255, abs=0.02)

@@ -50,6 +50,9 @@ _GL_TEXTURE_2D = 0x0DE1
 _GL_TEXTURE_3D = 0x806F
 _GL_TEXTURE_WRAP_S, _GL_TEXTURE_WRAP_T, _GL_TEXTURE_WRAP_R = 0x2802, 0x2803, 0x8072
 _GL_MIRRORED_REPEAT = 0x8370
+_GL_TEXTURE_CUBE_MAP = 0x8513
+_GL_TEXTURE_CUBE_MAP_SEAMLESS = 0x884F
+_SEAMLESS_EXTENSION = "GL_ARB_seamless_cubemap_per_texture"
 
 
 def _as_float(array: np.ndarray, place: str) -> np.ndarray:
@@ -206,7 +209,11 @@ def texture_cube(
     place: str = "texture",
     mipmap: bool = False,
 ) -> moderngl.TextureCube:
-    """A cube map from six square (S, S, C) arrays in GL order +x, -x, +y, -y, +z, -z."""
+    """A cube map from six square (S, S, C) arrays in GL order +x, -x, +y, -y, +z, -z.
+
+    Linear filtering reaches across face edges where the driver has
+    ``GL_ARB_seamless_cubemap_per_texture`` (Mesa and the desktop GPU drivers do).
+    """
     if len(faces) != 6:
         raise InputError(f"{place}: a cube map needs 6 faces ({', '.join(CUBE_FACES)})")
     arrays = [_as_float(f, place) for f in faces]
@@ -218,8 +225,13 @@ def texture_cube(
     check_texture_size((shape[1], shape[0]), place, kind="cube")
     # Cube map faces are stored with row 0 at the top in GL's cube-map convention.
     data = b"".join(np.ascontiguousarray(a).tobytes() for a in arrays)
-    texture = get_context().texture_cube((shape[1], shape[0]), components, data, dtype="f4")
+    ctx = get_context()
+    texture = ctx.texture_cube((shape[1], shape[0]), components, data, dtype="f4")
     _set_filter(texture, filter, mipmap)
+    if _SEAMLESS_EXTENSION in ctx.extensions:
+        # filter across face edges, as WebGL 2 (Shadertoy) always does: no seams at the edges
+        texture.use(location=0)  # moderngl binds again before it touches a texture
+        _gl_function("glTexParameteri")(_GL_TEXTURE_CUBE_MAP, _GL_TEXTURE_CUBE_MAP_SEAMLESS, 1)
     return texture
 
 
