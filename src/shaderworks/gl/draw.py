@@ -625,15 +625,21 @@ def draw(
     apply_uniforms(compiled, matrices, uniforms, textures or {}, place=place, places=places)
     fbo = target.framebuffer
     fbo.use()
-    fbo.depth_mask = state.depth_write
+    # glClear honours the depth mask: clear with depth writes on, then take the pass's own
+    # (a fullscreen pass does not write depth, but must still clear it).
+    fbo.depth_mask = True
     if state.clear is not None:
         fbo.clear(*state.clear, depth=1.0)
     elif state.clear_depth and target.depth is not None:
-        # moderngl clears colour with depth; mask colour so only depth is reset.
+        # moderngl clears colour with depth; mask colour so only depth is reset. An MRT
+        # framebuffer's mask is one (r, g, b, a) per attachment.
         mask = fbo.color_mask
-        fbo.color_mask = (False, False, False, False)
+        off = (False, False, False, False)
+        fbo.color_mask = tuple(off for _ in mask) if isinstance(mask[0], tuple) else off
         fbo.clear(depth=1.0)
         fbo.color_mask = mask
+    fbo.depth_mask = state.depth_write
+    fbo.use()  # moderngl hands a changed colour mask to GL only when the framebuffer is used
     apply_state(state)
     if not count_samples:
         vao.render(MODES[primitive], vertices=count, instances=instances)
