@@ -200,6 +200,20 @@ CASES = [
         files={"s.frag": TEX_FRAG, **{f"sky/{w}.png": PNG for w in FACES}},
     ),
     Case(
+        "option-wrap-for-cube",
+        "cli",
+        [*RENDER, "--set", "env=sky:wrap=clamp"],
+        r"env is a samplerCube: wrap=clamp does nothing for a samplerCube.*filter= and mipmap",
+        files={"s.frag": CUBE_FRAG, **{f"sky/{w}.png": PNG for w in FACES}},
+    ),
+    Case(
+        "option-flip-for-cube",
+        "cli",
+        [*RENDER, "--set", "env=pano.png:flip=y"],
+        r"flip=y does nothing for a samplerCube",
+        files={"s.frag": CUBE_FRAG, "pano.png": _png((8, 4))},
+    ),
+    Case(
         "project-uniform-option",
         "project",
         ["render", "p", "-o", "x.png"],

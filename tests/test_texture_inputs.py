@@ -545,3 +545,16 @@ def test_cube_map_filters_across_face_edges(tmp_path: Path, gl) -> None:
     # (llvmpipe filters across edges even without the per-texture switch; a GPU does not)
     got = sample_cube(str(folder), np.array([[1.0, 0.0, 0.999]]))
     assert got[0, 0] == pytest.approx((20 + 180) / 2 / 255, abs=0.02)
+
+
+def test_jpeg_exif_orientation_is_applied(tmp_path: Path, gl) -> None:
+    # a phone's photo: stored sideways with orientation 6 ("rotate 90 degrees clockwise")
+    stored = np.zeros((16, 24, 3), dtype=np.uint8)
+    stored[:8, :8] = 255  # the stored picture's top-left block
+    image = Image.fromarray(stored, "RGB")
+    exif = image.getexif()
+    exif[0x0112] = 6
+    image.save(tmp_path / "phone.jpg", exif=exif, quality=100, subsampling=0)
+    got = sample(str(tmp_path / "phone.jpg"), (16, 24))
+    upright = np.rot90(stored, k=-1) / 255.0  # what every image viewer shows
+    np.testing.assert_allclose(got[..., :3], upright, atol=3 / 255)

@@ -678,6 +678,7 @@ def _sampler_path(
             hint=f"write e.g. --set {name}=textures/bricks.png",
         )
     file, options = split_sampler_value(str(value), place=place)
+    _check_options_fit(options, glsl_type, what, str(value), place)
     path = Path(file)
     if base_dir is not None and not path.is_absolute():
         path = Path(base_dir) / path
@@ -715,6 +716,23 @@ def _sampler_path(
             + (str(base_dir) if base_dir is not None else "the current folder"),
         )
     return str(path) + suffix
+
+
+def _check_options_fit(
+    options: SamplerOptions, glsl_type: str, what: str, text: str, place: str | None
+) -> None:
+    """Refuse options the sampler's texture kind has no use for (they would do nothing)."""
+    unused = []
+    if glsl_type.startswith("samplerCube") and options.wrap != "repeat":
+        unused.append(f"wrap={options.wrap}")  # a cube map is sampled by direction
+    if ("Cube" in glsl_type or "3D" in glsl_type) and options.flip != "none":
+        unused.append(f"flip={options.flip}")
+    if unused:
+        raise UniformError(
+            f"{what}: {', '.join(unused)} does nothing for a {glsl_type} (in {text!r})",
+            place=place,
+            hint="a samplerCube takes filter= and mipmap, a sampler3D wrap=, filter= and mipmap",
+        )
 
 
 def describe_types() -> str:

@@ -12,7 +12,8 @@ them itself (``pow(c, vec3(2.2))``).
 
 Formats:
 
-* PNG, JPEG, BMP, TGA, TIFF, WebP, GIF (first frame): Pillow. 16-bit RGB, RGBA and
+* PNG, JPEG, BMP, TGA, TIFF, WebP, GIF (first frame): Pillow, turned upright by an EXIF
+  orientation tag (a phone's photo) as image viewers show it. 16-bit RGB, RGBA and
   grey-alpha PNGs, which Pillow cuts to 8 bits, are decoded here at full precision
   (:func:`read_png16`; Pillow still undoes the scanline filters).
 * Radiance HDR (``.hdr``, RGBE, flat or run-length encoded): :func:`read_radiance_hdr`.
@@ -50,7 +51,7 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from PIL import Image, UnidentifiedImageError
+from PIL import Image, ImageOps, UnidentifiedImageError
 
 from shaderworks.errors import InputError
 from shaderworks.filekinds import file_kind
@@ -536,7 +537,8 @@ def _read_pillow(path: Path) -> np.ndarray:
                     if wide:
                         return _grey_to_rgb(read_png16(path, wide))
                     im.load()
-                    return _pillow_to_float(im)
+                    # a camera's orientation tag: upright, as every image viewer shows it
+                    return _pillow_to_float(ImageOps.exif_transpose(im))
             finally:
                 Image.MAX_IMAGE_PIXELS = previous
     except (UnidentifiedImageError, OSError, ValueError, SyntaxError) as exc:
