@@ -432,7 +432,9 @@ def _add_render_options(parser: argparse.ArgumentParser) -> None:
         default=[],
         metavar="NAME=VALUE",
         help="uniform value: 0.5, comma lists for vectors and matrices (row by row), "
-        "#rrggbb[aa] for colours, a file path for a sampler",
+        "#rrggbb[aa] for colours, a file path for a sampler (a folder of six faces or a "
+        "panorama for a samplerCube), with options, e.g. FILE:wrap=clamp,filter=nearest,mipmap "
+        "(wrap= repeat, clamp, mirror; filter= linear, nearest; mipmap; flip=y)",
     )
     parser.add_argument(
         "--camera",
