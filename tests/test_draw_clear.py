@@ -125,3 +125,51 @@ depth_test = true
     image = _frame(folder)
     np.testing.assert_allclose(image[2:6, 2:6], 1.0)  # the quad's second attachment
     np.testing.assert_allclose(image[0, 0], 0.5)  # the fill's, kept around it
+
+
+READ_DEPTH = (
+    "#version 330\nin vec2 uv;\nuniform sampler2D depth;\nout vec4 color;\n"
+    "void main() { color = vec4(texture(depth, uv).r); }\n"
+)
+COMPARE_DEPTH = (
+    "#version 330\nin vec2 uv;\nuniform sampler2DShadow depth;\nout vec4 color;\n"
+    "void main() { color = vec4(texture(depth, vec3(uv, 0.8)), texture(depth, vec3(uv, 0.7)),"
+    " 0.0, 1.0); }\n"
+)
+
+
+def test_a_depth_input_reads_depths_or_comparisons_as_its_sampler_says(tmp_path: Path) -> None:
+    toml = """
+[project]
+size = [8, 8]
+[targets.t]
+depth = true
+[[passes]]
+vertex = "flat.vert"
+fragment = "green.frag"
+mesh = "quad"
+target = "t"
+depth_test = true
+[[passes]]
+fragment = "{fragment}"
+inputs = {{ depth = "t.depth" }}
+"""
+    shaders = {"flat.vert": FLAT_VERTEX, "green.frag": GREEN}
+    plain = _project(
+        tmp_path / "plain",
+        toml.format(fragment="read.frag"),
+        {**shaders, "read.frag": READ_DEPTH},
+    )
+    image = _frame(plain)
+    # z_ndc = 0.5 is window depth 0.75 inside the quad; the clear depth 1 outside it
+    np.testing.assert_allclose(image[3:5, 3:5, 0], 0.75, atol=1e-6)
+    np.testing.assert_allclose(image[0, 0, 0], 1.0)
+    shadow = _project(
+        tmp_path / "shadow",
+        toml.format(fragment="compare.frag"),
+        {**shaders, "compare.frag": COMPARE_DEPTH},
+    )
+    image = _frame(shadow)
+    # reference <= depth passes: 0.7 <= 0.75 inside, 0.8 <= 0.75 does not
+    np.testing.assert_allclose(image[3:5, 3:5, :2], [[[0.0, 1.0]] * 2] * 2)
+    np.testing.assert_allclose(image[0, 0, :2], [1.0, 1.0])

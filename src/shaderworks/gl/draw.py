@@ -461,6 +461,17 @@ def sampler_value_error(
     )
 
 
+def _depth_compare_for(texture: object, sampler_type: str) -> None:
+    """A depth texture read by a ``sampler2DShadow`` compares (``<=``); read by a plain
+    ``sampler2D`` it must not, or the sampler reads comparison results, not depths
+    (moderngl makes depth textures with comparison on)."""
+    if not isinstance(texture, moderngl.Texture) or not texture.depth:
+        return
+    wanted = "<=" if "Shadow" in sampler_type else ""
+    if texture.compare_func != wanted:
+        texture.compare_func = wanted
+
+
 def apply_uniforms(
     compiled: CompiledProgram,
     matrices: FrameMatrices | None,
@@ -527,6 +538,7 @@ def apply_uniforms(
             if not is_texture(texture):  # a number would fail deep in moderngl
                 where = places.get(name, place) if places else place
                 raise sampler_value_error(name, texture, info.glsl_type, where)
+            _depth_compare_for(texture, info.glsl_type)
             texture.use(location=unit)
             info.member.value = unit
             unit += 1

@@ -15,8 +15,6 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 
-import moderngl
-
 from shaderworks.gl.context import get_context
 from shaderworks.gl.targets import RenderTarget
 
@@ -71,13 +69,4 @@ class FeedbackTarget:
         self.previous.release()
 
 
-def depth_for_sampling(texture: object) -> object:
-    """``texture``, made readable by a ``sampler2D``: moderngl makes depth textures with
-    comparison on (``compare_func = "<="``), under which a plain sampler reads the result
-    of a comparison, not the depth."""
-    if isinstance(texture, moderngl.Texture) and texture.depth and texture.compare_func:
-        texture.compare_func = ""
-    return texture
-
-
-__all__ = ["FeedbackTarget", "depth_for_sampling"]
+__all__ = ["FeedbackTarget"]

@@ -52,7 +52,7 @@ from shaderworks.errors import (
 from shaderworks.gl import draw as gl_draw
 from shaderworks.gl.feedback import Capture, run_capture
 from shaderworks.gl.gltypes import is_sampler
-from shaderworks.gl.pingpong import FeedbackTarget, depth_for_sampling
+from shaderworks.gl.pingpong import FeedbackTarget
 from shaderworks.gl.program import CompiledProgram, build_program, request_from
 from shaderworks.gl.targets import RenderTarget, check_size
 from shaderworks.gl.textures import (
@@ -487,8 +487,6 @@ class ProjectRunner:
                 bound[sampler] = previous.texture(ref.attachment)
             else:
                 bound[sampler] = self.target(ref.target).texture(ref.attachment)  # type: ignore[arg-type]
-            if ref.attachment == "depth":
-                bound[sampler] = depth_for_sampling(bound[sampler])
         return bound
 
     def _uniforms(
