@@ -160,3 +160,19 @@ def test_cli_doctor_shader_errors(files: Path, capsys: pytest.CaptureFixture[str
     both = ["doctor", "--shader", str(files / "lit.frag"), "-f", str(files / "lit.frag")]
     assert main(both) == 2
     assert "--fragment is given too" in capsys.readouterr().err
+
+
+def test_uniform_block_members_are_reported(tmp_path: Path) -> None:
+    vertex = tmp_path / "ubo.vert"
+    vertex.write_text(
+        "#version 330 core\nlayout (location = 0) in vec3 aPos;\n"
+        "layout (std140) uniform Matrices { mat4 projection; mat4 view; float other; };\n"
+        "void main() { gl_Position = projection * view * vec4(aPos * (1.0 + other), 1.0); }\n"
+    )
+    fragment = tmp_path / "white.frag"
+    fragment.write_text("#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n")
+    report = sw.explain_shader(vertex, fragment)
+    rows = _rows(report)
+    assert rows["Matrices.projection"][0] == "fed"
+    assert rows["Matrices.view"] == ("fed", builtin_meaning("view"))
+    assert any("'Matrices'" in w and "other" in w for w in report.warnings)

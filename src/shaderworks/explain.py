@@ -229,6 +229,16 @@ def _fed(compiled: CompiledProgram) -> dict[str, str]:
     return fed
 
 
+def _block_members(compiled: CompiledProgram) -> tuple[UniformSource, ...]:
+    """Members of uniform blocks filled from the frame (``Matrices { mat4 view; }``)."""
+    from shaderworks.gl.blocks import fed_block_members
+
+    return tuple(
+        UniformSource(f"{block}.{member}", "block", "fed", builtin_meaning(member))
+        for block, member in fed_block_members(compiled)
+    )
+
+
 def explain_shader(
     vertex: ShaderArg = None,
     fragment: ShaderArg = None,
@@ -249,10 +259,11 @@ def explain_shader(
         warnings.simplefilter("always")
         compiled = build_program(spec.request)
         fed = _fed(compiled)
+        members = _block_members(compiled)
     return ShaderReport(
         conventions=_conventions(spec.request),
         stages=_stages(compiled),
-        uniforms=_uniforms(compiled, spec.uniforms, fed),
+        uniforms=_uniforms(compiled, spec.uniforms, fed) + members,
         attributes=_attributes(compiled),
         warnings=tuple(str(w.message) for w in caught),
         inactive=_inactive(spec.request, compiled),
