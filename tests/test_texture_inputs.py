@@ -558,3 +558,15 @@ def test_jpeg_exif_orientation_is_applied(tmp_path: Path, gl) -> None:
     got = sample(str(tmp_path / "phone.jpg"), (16, 24))
     upright = np.rot90(stored, k=-1) / 255.0  # what every image viewer shows
     np.testing.assert_allclose(got[..., :3], upright, atol=3 / 255)
+
+
+def test_png_colour_key_transparency(tmp_path: Path, gl) -> None:
+    rgb = np.array([[[10, 20, 30], [1, 2, 3]]], dtype=np.uint8)
+    Image.fromarray(rgb, "RGB").save(tmp_path / "key.png", transparency=(10, 20, 30))
+    got = sample(str(tmp_path / "key.png"), (2, 1))
+    np.testing.assert_allclose(got[0, :, 3], [0.0, 1.0])  # the key colour is transparent
+    np.testing.assert_allclose(got[0, :, :3], rgb[0] / 255.0, atol=1e-6)
+    grey = np.array([[7, 9]], dtype=np.uint8)
+    Image.fromarray(grey, "L").save(tmp_path / "keyl.png", transparency=7)
+    got = sample(str(tmp_path / "keyl.png"), (2, 1))
+    np.testing.assert_allclose(got[0], [[7 / 255] * 3 + [0.0], [9 / 255] * 3 + [1.0]], atol=1e-6)

@@ -590,6 +590,9 @@ def _pillow_to_float(im: Image.Image) -> np.ndarray:
         im = im.convert("L")
     elif mode == "PA":
         im = im.convert("RGBA")
+    elif mode in ("L", "RGB") and "transparency" in im.info:
+        # a PNG's tRNS colour key: that grey or colour is transparent (alpha 0)
+        im = im.convert("LA" if mode == "L" else "RGBA")
     elif mode not in ("L", "LA", "RGB", "RGBA"):
         im = im.convert("RGB")  # CMYK, YCbCr, HSV, ...
     data = np.asarray(im, dtype=np.float32) / 255.0
