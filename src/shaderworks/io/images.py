@@ -27,7 +27,8 @@ Greyscale pictures (Pillow modes ``L``, ``LA``, ``I;16``, ``F``, ``1``; EXR chan
 come back as RGB (or RGBA) with the grey copied to R, G and B, so a shader samples
 (g, g, g, 1) (grey-alpha: (g, g, g, a)) as GL's old luminance formats, glslViewer and
 Shadertoy show it, and not (g, 0, 0, 1) as a one-channel GL texture would. Palette
-pictures (``P``) become RGB, or RGBA when they have a transparent entry. ``.npy`` data
+pictures (``P``) become RGB, or RGBA when they have a transparent entry; grey and RGB
+pictures with a PNG colour key (``tRNS``) get alpha 0 at that grey or colour. ``.npy`` data
 and single EXR channels of other names stay one channel: they are data, not pictures.
 
 Compressed pictures (Pillow formats and EXR) larger than :func:`max_image_pixels` are
