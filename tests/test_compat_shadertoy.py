@@ -240,3 +240,14 @@ def test_detect_shadertoy_evidence() -> None:
     evidence = ("mainImage", "iResolution", "iTime", "iFrame", "iDate")
     assert found.evidence_of("shadertoy") == evidence
     assert found.found == ("shadertoy",)
+
+
+def test_a_wrong_main_image_signature_says_what_shadertoy_expects() -> None:
+    shader = "void mainImage(out vec3 fragColor, in vec2 fragCoord) { fragColor = vec3(1.0); }\n"
+    with pytest.raises(GLSLError) as info:
+        sw.check(fragment=shader)
+    assert "void mainImage(out vec4 fragColor, in vec2 fragCoord)" in (info.value.hint or "")
+    # an error of the user's own code gets no such hint
+    with pytest.raises(GLSLError) as info:
+        sw.check(fragment="void mainImage(out vec4 c, in vec2 p) { c = vec4(nope); }\n")
+    assert info.value.hint is None

@@ -614,7 +614,19 @@ def _compile_error(message: str, stages: Mapping[Stage, StageSource]) -> ShaderC
         all_diags += diags
     head = "shader program failed to link" if linking else "shader failed to compile"
     report = head + "\n" + "\n".join(r for r in reports if r)
-    return ShaderCompileError(first_stage, all_diags, report)
+    return ShaderCompileError(first_stage, all_diags, report, hint=_compile_hint(all_diags))
+
+
+def _compile_hint(diagnostics: list[Diagnostic]) -> str | None:
+    """What to do about errors in the code shaderworks added (they have no user line)."""
+    for d in diagnostics:
+        if d.file_line is None and "mainImage" in d.message:
+            # the main that calls a Shadertoy shader's mainImage found no matching signature
+            return (
+                "a Shadertoy shader defines void mainImage(out vec4 fragColor, in vec2 "
+                "fragCoord); shaderworks calls it with those types"
+            )
+    return None
 
 
 def request_from(

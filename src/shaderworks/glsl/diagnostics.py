@@ -177,7 +177,9 @@ def map_reported(
 class ShaderCompileError(GLSLError):
     """A stage failed to compile or the program failed to link; carries the diagnostics."""
 
-    def __init__(self, stage: str, diagnostics: list[Diagnostic], report: str) -> None:
+    def __init__(
+        self, stage: str, diagnostics: list[Diagnostic], report: str, hint: str | None = None
+    ) -> None:
         self.stage = stage
         self.diagnostics = diagnostics
-        super().__init__(report, place=None)
+        super().__init__(report, place=None, hint=hint)
