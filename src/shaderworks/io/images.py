@@ -330,7 +330,7 @@ def read_radiance_hdr(path: str | Path) -> np.ndarray:
     sign1, axis1, n1, sign2, _axis2, n2 = match.groups()
     lines, length = int(n1), int(n2)  # `lines` scanlines of `length` pixels
     check_image_pixels(length if axis1 == b"Y" else lines, lines if axis1 == b"Y" else length, path)
-    data = memoryview(raw)[eol + 1 :]
+    data = raw[eol + 1 :]
     rgbe = np.empty((lines, length, 4), dtype=np.uint8)
     offset = 0
     for line in range(lines):
@@ -360,28 +360,33 @@ def read_radiance_hdr(path: str | Path) -> np.ndarray:
 
 
 def _hdr_rle_scanline(
-    data: memoryview, offset: int, out: np.ndarray, bad: Callable[[str], InputError]
+    data: bytes, offset: int, out: np.ndarray, bad: Callable[[str], InputError]
 ) -> int:
-    """Decode one run-length encoded RGBE scanline (four runs of channels) into ``out``."""
+    """Decode one run-length encoded RGBE scanline (four runs of channels) into ``out``.
+
+    Gathered in a bytearray (cheaper per run than NumPy slices), copied once at the end.
+    """
     length = out.shape[0]
-    for channel in range(4):
-        x = 0
-        while x < length:
-            if offset >= len(data):
+    size = len(data)
+    planes = bytearray()
+    for _channel in range(4):
+        end = len(planes) + length
+        while len(planes) < end:
+            if offset >= size:
                 raise bad("the file ends inside a scanline")
             count = data[offset]
             if count > 128:  # a run of one value
                 count -= 128
-                if x + count > length or offset + 1 >= len(data):
+                if len(planes) + count > end or offset + 1 >= size:
                     raise bad("a run goes past the end of its scanline")
-                out[x : x + count, channel] = data[offset + 1]
+                planes += data[offset + 1 : offset + 2] * count
                 offset += 2
             else:  # `count` literal values
-                if count == 0 or x + count > length or offset + 1 + count > len(data):
+                if count == 0 or len(planes) + count > end or offset + 1 + count > size:
                     raise bad("a run goes past the end of its scanline")
-                out[x : x + count, channel] = np.frombuffer(data, np.uint8, count, offset + 1)
+                planes += data[offset + 1 : offset + 1 + count]
                 offset += 1 + count
-            x += count
+    out[:] = np.frombuffer(planes, np.uint8).reshape(4, length).T
     return offset
 
 
