@@ -242,6 +242,8 @@ FACE_NAMINGS = {
     "px": ("px", "nx", "py", "ny", "pz", "nz"),
     "posx": ("posx", "negx", "posy", "negy", "posz", "negz"),
     "learnopengl": ("right", "left", "top", "bottom", "front", "back"),
+    "pos-x": ("pos-x", "neg-x", "pos-y", "neg-y", "pos-z", "neg-z"),
+    "unity": ("right", "left", "up", "down", "front", "back"),
 }
 
 

@@ -197,12 +197,16 @@ def load_cube_faces(path: str | Path) -> np.ndarray:
 
 
 # How folders of six cube faces name them, each in GL order +x, -x, +y, -y, +z, -z.
-# px/nx: three.js, Babylon.js and Filament's cmgen; posx/negx: Humus's cube maps;
-# right/left/top/bottom/front/back: LearnOpenGL's skybox (front = +z); up/down: Unity's
-# six-sided skybox; +x/-x: this project's own face names.
+# px/nx: three.js, Babylon.js and Filament's cmgen; posx/negx (pos_x, pos-x): Humus's cube
+# maps and their copies; positive_x: the GL enum's words (GL_TEXTURE_CUBE_MAP_POSITIVE_X);
+# xpos/xneg; right/left/top/bottom/front/back: LearnOpenGL's skybox (front = +z); up/down:
+# Unity's six-sided skybox; +x/-x: this project's own face names.
 CUBE_FACE_NAMINGS: tuple[tuple[str, ...], ...] = (
     ("px", "nx", "py", "ny", "pz", "nz"),
     ("posx", "negx", "posy", "negy", "posz", "negz"),
+    ("pos_x", "neg_x", "pos_y", "neg_y", "pos_z", "neg_z"),
+    ("positive_x", "negative_x", "positive_y", "negative_y", "positive_z", "negative_z"),
+    ("xpos", "xneg", "ypos", "yneg", "zpos", "zneg"),
     ("right", "left", "top", "bottom", "front", "back"),
     ("right", "left", "up", "down", "front", "back"),
     ("+x", "-x", "+y", "-y", "+z", "-z"),
@@ -211,9 +215,13 @@ _FACE_SEPARATORS = "_-. "
 
 
 def _face_of(stem: str, word: str) -> bool:
-    """True when a file stem names the face ``word``: ``px``, ``sky_px``, ``Sky-PX``."""
+    """True when a file stem names the face ``word``: ``px``, ``sky_px``, ``Sky-PX``; a
+    ``_`` inside ``word`` also matches ``-``, ``.``, a space (``pos-x`` for ``pos_x``)."""
     stem = stem.lower()
-    return stem == word or any(stem.endswith(sep + word) for sep in _FACE_SEPARATORS)
+    for spelling in {word.replace("_", sep) for sep in _FACE_SEPARATORS}:
+        if stem == spelling or any(stem.endswith(sep + spelling) for sep in _FACE_SEPARATORS):
+            return True
+    return False
 
 
 def find_cube_faces(folder: str | Path) -> list[Path]:
