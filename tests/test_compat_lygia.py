@@ -190,3 +190,38 @@ def test_a_project_still_confines_its_includes(tree: Path) -> None:
         "lib_mod289"
         in preprocess(source, project_root=tree / "examples", include_dirs=[tree / "lib"]).text
     )
+
+
+MULTIPASS = """#ifdef GL_ES
+precision mediump float;
+#endif
+uniform sampler2D u_buffer0;
+uniform vec2 u_resolution;
+#include "../lib/math/mod289.glsl"
+#include "generative/stripes.glsl"
+void main() {
+    vec2 st = gl_FragCoord.xy / u_resolution;
+#ifdef BUFFER_0
+    gl_FragColor = vec4(lib_mod289(289.5), stripes(st), 0.0, 1.0);
+#else
+    gl_FragColor = texture2D(u_buffer0, st) * 0.5;
+#endif
+}
+"""
+
+
+def test_glslviewer_passes_include_like_a_loose_file(
+    tree: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    shader = tree / "examples" / "multipass.frag"
+    shader.write_text(MULTIPASS)
+    expected = np.zeros((4, 8, 4), np.float32)
+    expected[..., 0] = 0.25
+    expected[..., 1] = _expected(8, 4, 4.0, 0.0)[..., 0] * 0.5
+    expected[..., 3] = 0.5
+    image = sw.render(fragment=shader, size=(8, 4), include_dirs=[tree / "lib"])
+    np.testing.assert_allclose(image, expected, atol=1e-3)
+    out = tmp_path / "multipass.npy"
+    args = ["render", "-f", str(shader), "-I", str(tree / "lib"), "--size", "8x4", "-o", str(out)]
+    assert main(args) == 0, capsys.readouterr().err
+    np.testing.assert_allclose(np.load(out), expected, atol=1e-3)

@@ -30,7 +30,7 @@ from shaderworks.gl.gltypes import is_sampler
 from shaderworks.gl.program import CompiledProgram, ProgramRequest, build_program, request_from
 from shaderworks.gl.targets import check_size, lease_target, return_target
 from shaderworks.gl.textures import texture_for_sampler
-from shaderworks.glsl.source import ShaderSource
+from shaderworks.glsl.source import ShaderSource, check_include_dirs
 from shaderworks.image import Image, as_image
 from shaderworks.scene.camera import Camera, parse_camera
 from shaderworks.scene.frame import FrameMatrices, FrameState
@@ -221,7 +221,7 @@ def make_draw(
         output_primitive=output_primitive,
         max_vertices=max_vertices,
         need_fragment=need_fragment,
-        include_dirs=_include_dirs(include_dirs),
+        include_dirs=check_include_dirs(include_dirs),
     )
     if request.geometry is None and (output_primitive is not None or max_vertices is not None):
         given = "output_primitive" if output_primitive is not None else "max_vertices"
@@ -259,28 +259,6 @@ def make_draw(
         time=time,
         frame=frame,
     )
-
-
-def _include_dirs(value: object) -> tuple[Path, ...]:
-    if isinstance(value, (str, os.PathLike)):
-        value = [value]  # one folder given bare: not its characters one by one
-    if not isinstance(value, (list, tuple)):
-        raise InputError(
-            f"include_dirs: expected a list of folders, got {type(value).__name__}",
-            hint='write include_dirs=["lib"]',
-        )
-    folders = []
-    for item in value:
-        if not isinstance(item, (str, os.PathLike)):
-            raise InputError(f"include_dirs: expected folder paths, got {item!r}")
-        folder = Path(item)
-        if not folder.is_dir():
-            raise InputError(
-                f"include folder {str(folder)!r} is not a folder",
-                hint="give an existing folder (-I DIR) that holds the included files",
-            )
-        folders.append(folder)
-    return tuple(folders)
 
 
 def _mapping(value: object, name: str) -> Mapping[str, object] | None:

@@ -146,7 +146,7 @@ _GLSLVIEWER_REFUSES += ("max_vertices", "cull", "blend", "clear", "point_size")
 def _glslviewer_runner(args: argparse.Namespace):  # noqa: ANN202
     """A runner of glslViewer's passes for ``-f FILE`` (--glslviewer, or a shader that tests
     BUFFER_n, DOUBLE_BUFFER_n, BACKGROUND or POSTPROCESSING); None for a plain render."""
-    from shaderworks.glsl.source import load_source
+    from shaderworks.glsl.source import check_include_dirs, load_source
     from shaderworks.project.multipass import glslviewer_runner, scan
 
     if not args.fragment or args.shader:
@@ -184,6 +184,7 @@ def _glslviewer_runner(args: argparse.Namespace):  # noqa: ANN202
         multipass=multipass,
         uniforms_place="--set",
         camera_place="--camera",
+        include_dirs=check_include_dirs(args.include_dirs),
     )
     runner.turntable = args.turntable or None
     return runner

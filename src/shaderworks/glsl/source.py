@@ -526,6 +526,29 @@ def _define_lines(defines: Mapping[str, object]) -> list[str]:
     return lines
 
 
+def check_include_dirs(value: object) -> tuple[Path, ...]:
+    """``include_dirs`` (``-I``) as folders: one path or a list of them, each a folder."""
+    if isinstance(value, (str, os.PathLike)):
+        value = [value]  # one folder given bare: not its characters one by one
+    if not isinstance(value, (list, tuple)):
+        raise InputError(
+            f"include_dirs: expected a list of folders, got {type(value).__name__}",
+            hint='write include_dirs=["lib"]',
+        )
+    folders = []
+    for item in value:
+        if not isinstance(item, (str, os.PathLike)):
+            raise InputError(f"include_dirs: expected folder paths, got {item!r}")
+        folder = Path(item)
+        if not folder.is_dir():
+            raise InputError(
+                f"include folder {str(folder)!r} is not a folder",
+                hint="give an existing folder (-I DIR) that holds the included files",
+            )
+        folders.append(folder)
+    return tuple(folders)
+
+
 def preprocess(
     source: ShaderSource,
     *,

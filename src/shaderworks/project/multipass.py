@@ -32,7 +32,7 @@ from __future__ import annotations
 import math
 import os
 import re
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from types import MappingProxyType
@@ -40,7 +40,7 @@ from types import MappingProxyType
 from shaderworks.errors import GLSLError, InputError, check_whole
 from shaderworks.gl.targets import check_size
 from shaderworks.glsl.preprocessor import analyze, condition_names
-from shaderworks.glsl.source import ShaderSource, load_source
+from shaderworks.glsl.source import ShaderSource, check_include_dirs, load_source
 from shaderworks.image import Image
 from shaderworks.project.runner import ProjectRunner
 from shaderworks.project.schema import (
@@ -337,6 +337,7 @@ def glslviewer_runner(
     multipass: Multipass | None = None,
     uniforms_place: str = "uniforms",
     camera_place: str = "camera",
+    include_dirs: Sequence[str | os.PathLike[str]] = (),
 ) -> ProjectRunner:
     """A :class:`ProjectRunner` for glslViewer's passes of ``fragment`` (path or text).
 
@@ -370,6 +371,8 @@ def glslviewer_runner(
         sources=sources,
     )
     runner.start_time = start_time
+    runner.confine_includes = False  # a loose file's includes: relative to it, and -I
+    runner.include_dirs = tuple(Path(d) for d in include_dirs)
     runner.active_uniforms_only = True  # u_tex0 may be used by one buffer's variant only
     main = next(p for p in project.passes if p.name == "main")
     if vertex_source is not None:
@@ -380,7 +383,16 @@ def glslviewer_runner(
     return runner
 
 
-GLSLVIEWER_OPTIONS = ("size", "uniforms", "defines", "camera", "mesh", "time", "frame")
+GLSLVIEWER_OPTIONS = (
+    "size",
+    "uniforms",
+    "defines",
+    "camera",
+    "mesh",
+    "time",
+    "frame",
+    "include_dirs",
+)
 """The options of :func:`shaderworks.render` that glslViewer multipass rendering takes."""
 
 
@@ -436,6 +448,7 @@ def render_glslviewer(
         fps=fps,
         start_time=float(time) - frame / fps,
         multipass=multipass,
+        include_dirs=check_include_dirs(options.get("include_dirs", ())),
     )
     return runner.render_frame(frame)
 

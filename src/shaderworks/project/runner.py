@@ -147,6 +147,10 @@ class ProjectRunner:
         # values for uniforms a pass declares but does not use go unsaid (no warning): for
         # passes compiled from one file with different defines (glslViewer's)
         self.active_uniforms_only = False
+        # A project's includes stay inside its folder; an in-memory project built from a loose
+        # shader file (glslViewer's passes) includes like that file would alone, plus -I.
+        self.confine_includes = True
+        self.include_dirs: tuple[Path, ...] = ()
         if uniforms is not None and not isinstance(uniforms, Mapping):
             raise UniformError(
                 f"expected a mapping of uniform names to values, got {type(uniforms).__name__}",
@@ -225,7 +229,8 @@ class ProjectRunner:
                 fragment=self._source(render_pass.fragment),
                 shader=self._source(render_pass.shader),
                 defines=defines,
-                project_root=self.project.root,
+                project_root=self.project.root if self.confine_includes else None,
+                include_dirs=self.include_dirs,
                 varyings=render_pass.capture,
                 input_primitive=render_pass.geometry_input or render_pass.primitive,
                 output_primitive=render_pass.geometry_output,
