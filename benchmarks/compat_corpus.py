@@ -318,6 +318,11 @@ class Outcome:
     thumbnails: list[str] = field(default_factory=list)
 
 
+def is_vertex_file(path: Path) -> bool:
+    """``x.vert``, ``x.vs``, and ``x.vert.glsl`` as Kodi and others name them."""
+    return any(suffix.lower() in (".vert", ".vs") for suffix in path.suffixes[-2:])
+
+
 def discover(root: Path, excludes: Sequence[str]) -> list[Path]:
     files = []
     for path in sorted(root.rglob("*")):
@@ -671,9 +676,12 @@ def build_reference(job: Job, body: str) -> tuple[Reference, bool]:
         vertex = reference_vertex(version_line, True, [])
         return Reference([Pass(vertex, fragment)], {}, images), False
     if re.search(
-        r"\b(u_doubleBuffer\d+|DOUBLE_BUFFER_\d+|u_scene|u_sceneDepth|POSTPROCESSING)\b", code
+        r"\b(u_doubleBuffer\d+|DOUBLE_BUFFER_\d+|u_scene\w*|POSTPROCESSING|u_pyramid\d+|PYRAMID_\d+|u_flood\d+|FLOOD_\d+)\b",
+        code,
     ):
-        raise NotDrawable("glslViewer post-processing or double buffers (the reference has none)")
+        raise NotDrawable(
+            "glslViewer post-processing, double buffers, pyramids or floods (not in the reference)"
+        )
     version_line = ""
     if version is not None:
         version_line = f"#version {version}" + (f" {profile}" if profile else "")
@@ -794,7 +802,7 @@ class Runner:
 
         code = strip_comments(job.text)
         functions = defines(code)
-        if job.path.suffix.lower() in (".vert", ".vs"):
+        if is_vertex_file(job.path):
             if any(job.path.with_suffix(s).is_file() for s in (".frag", ".fs")):
                 return result("skipped", "vertex stage of the fragment shader of the same name")
             return result("own_fault", "a vertex shader alone (nothing to draw it with)")
@@ -804,7 +812,11 @@ class Runner:
             return result("skipped", "draws a 3D model (the reference draws fullscreen only)")
         missing = [p for p in job.inputs.images if not p.is_file()]
         if missing:
-            return result("own_fault", "an input image is not in the collection", str(missing[0]))
+            return result(
+                "own_fault",
+                "an input image is missing from the collection (not fetched?)",
+                str(missing[0]),
+            )
         try:
             body = resolve_includes(job.text, job.path.parent, job.root)
         except MissingInclude as exc:
@@ -880,6 +892,16 @@ class Runner:
         if worst <= TOLERANCE:
             return result("pass", max_diff=worst, bad_pixels=bad)
         thumbs = self._thumbnails(job, tool_image, ref["image"], alpha)
+        if self._unstable(job, reference, tool_image, ref["image"], alpha):
+            return result(
+                "own_fault",
+                "the picture changes from one draw to the next (undefined behaviour?)",
+                f"first draws differ by {worst * 255:.1f}/255; drawn again, ours or the "
+                "reference came out different",
+                max_diff=worst,
+                bad_pixels=bad,
+                thumbnails=thumbs,
+            )
         if ref["unset"]:  # the home tool feeds these somehow; the reference cannot say how
             return result(
                 "unverified",
@@ -896,6 +918,25 @@ class Runner:
             max_diff=worst,
             bad_pixels=bad,
             thumbnails=thumbs,
+        )
+
+    def _unstable(
+        self, job: Job, reference: Reference, ours: np.ndarray, theirs: np.ndarray, alpha: bool
+    ) -> bool:
+        """Draw both again: does either picture change? (Seen with llvmpipe: a shader whose
+        first draw in a process differs from its later ones, in plain moderngl too.)"""
+        try:
+            again = self.reference.call(reference_render, reference, SIZE, timeout=self.timeout)
+            status, _, ours_again = self.tool.call(
+                tool_render, self.tool_argv(job), timeout=self.timeout
+            )
+        except Exception:
+            return False
+        if again["image"] is None or ours_again is None or status != 0:
+            return False
+        return (
+            compare(again["image"], theirs, alpha)[0] > TOLERANCE
+            or compare(ours_again, ours, alpha)[0] > TOLERANCE
         )
 
     def _thumbnails(self, job: Job, ours: np.ndarray, ref: np.ndarray, alpha: bool) -> list[str]:
@@ -987,11 +1028,11 @@ def write_html(path: Path, report: dict[str, Any], outcomes: list[Outcome]) -> N
             f"<li>{group['count']} &times; <code>{esc(group['cause'])}</code>: {examples}</li>"
         )
     parts.append(
-        "</ul><h2>Mismatches</h2><table><tr><th>file</th><th>ours</th><th>reference</th>"
+        "</ul><h2>Pictures that differ</h2><table><tr><th>file</th><th>ours</th><th>reference</th>"
         "<th>difference</th><th></th></tr>"
     )
     for o in outcomes:
-        if o.status != "mismatch":
+        if not o.thumbnails:  # mismatches, and unverified pictures that differ
             continue
         cells = "".join(f"<td><img src='thumbs/{esc(t)}'></td>" for t in o.thumbnails)
         parts.append(
@@ -1002,19 +1043,26 @@ def write_html(path: Path, report: dict[str, Any], outcomes: list[Outcome]) -> N
 
 
 def _tool_commit() -> str:
+    """The tool's commit, ``+changes`` when src/ differs from it (other work in progress)."""
     import subprocess
 
     root = Path(__file__).resolve().parents[1]
     try:
-        out = subprocess.run(
+        commit = subprocess.run(
             ["git", "-C", str(root), "rev-parse", "--short", "HEAD"],
+            capture_output=True,
+            text=True,
+            check=True,
+        ).stdout.strip()
+        changes = subprocess.run(
+            ["git", "-C", str(root), "status", "--porcelain", "--", "src"],
             capture_output=True,
             text=True,
             check=True,
         ).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return "?"
-    return out
+    return commit + (" +changes" if changes else "")
 
 
 def parse_collection(text: str) -> tuple[str, Path, str | None]:
