@@ -1,45 +1,54 @@
 """Other people's shaders, counted: how many public shaders ``shaderworks render`` runs right.
 
 Given folders of public shaders fetched by the user (never committed: their licences
-differ), every shader file is
+differ), every shader file (``.frag .fs .glsl .vert .vs``) is
 
-1. sorted by the convention it follows (``shaderworks.glsl.conventions.detect``: Shadertoy,
-   glslViewer / The Book of Shaders, GLSL ES, plain GLSL ...);
-2. rendered by the tool exactly as a user would: ``shaderworks render --fragment FILE
-   --size 64x64 --time 1 -o out.npy`` run in-process (the CLI's own ``main``), with
-   ``--set u_tex0=IMAGE`` for the images the collection's own Makefile or web page gives
-   the shader, and ``--vertex`` for a ``.vert`` file of the same name;
+1. sorted by the conventions it follows (``shaderworks.glsl.conventions.detect``: Shadertoy,
+   glslViewer / The Book of Shaders, GLSL ES, ...; a minimal check of its own if absent);
+2. rendered by the tool as a user would: ``shaderworks render --fragment FILE --size 64x64
+   --time 1 -o out.npy``, run in-process through the CLI's own ``main``, with ``--set
+   u_tex0=IMAGE`` (``iChannel0`` for Shadertoy) for the images the collection itself gives
+   the shader (glslViewer ``Makefile`` lines, Book of Shaders ``data-textures`` pages), and
+   ``--vertex X.vert --mesh quad`` for a vertex shader of the same name;
 3. rendered again by an independent reference written here in plain moderngl: a fullscreen
    quad, the convention's uniforms set by hand (Shadertoy's ``iResolution``/``iTime``... and
-   its ``main``; glslViewer's ``u_resolution``/``u_time``/``u_tex0``... and its billboard
-   varyings), the shader's own ``#version`` (ES or desktop) used for both stages, includes
-   resolved by a minimal resolver of its own;
+   a ``main`` of its own, as GLSL ES 3.00; glslViewer's ``u_resolution``/``u_time``/
+   ``u_tex0``/``u_tex0Resolution``... and its billboard varyings ``v_texcoord``/
+   ``v_position``), the shader's own ``#version`` for both stages, images flipped on load and
+   sampled linear/repeat as glslViewer does, ``BUFFER_N`` passes into float buffers in order
+   (a later buffer reads zeros), includes inlined by a resolver of its own;
 4. classified:
 
    ``pass``
        both render and agree within 2/255 on every pixel (colours clamped to 0..1; RGB
        only for Shadertoy, whose page shows no alpha);
    ``mismatch``
-       both render, the pictures differ;
+       both render, the pictures differ (both are drawn again first: a picture that
+       changes from one draw to the next is the shader's or the driver's, not a mismatch);
    ``tool_failure``
        the reference renders and the tool does not (an error, a crash, a hang);
    ``own_fault``
        the shader's own fault: the reference fails the same way, or the file needs inputs
-       that do not exist (a texture or channel nobody gives it, an include outside the
-       collection), is not a shader (no ``main``/``mainImage``) or is a vertex shader alone;
+       that do not exist (a texture or channel nobody gives it, an include or image missing
+       from the collection), is not a shader (no ``main``/``mainImage``), is a vertex
+       shader alone, or draws differently each time;
    ``skipped``
-       what the reference cannot draw (3D models, glslViewer's post-processing and
-       double buffers), with the reason;
+       what the reference cannot draw (3D models, glslViewer's post-processing, double
+       buffers, pyramids; Shadertoy projects saved as Common/Buffer tabs), with the reason;
    ``unverified``
-       the tool renders but the reference cannot be built (no verdict either way).
+       no verdict: the tool renders but the reference cannot be built, or the pictures
+       differ where the shader reads uniforms the reference has no value for
+       (glslViewer's ``u_camera``, ``u_light``...).
 
-Each render runs in a child process (:class:`shaderworks.ProcessGLWorker`) with a per-file
-timeout, so a hang or a driver crash costs one file. The pass rate of a collection is
-``pass / (pass + mismatch + tool_failure)``: what is not the shader's own fault. Failures are
-grouped by cause (the first line of the error, with paths, numbers and names normalised).
+Each render runs in a child process (:class:`shaderworks.ProcessGLWorker`, one for the tool,
+one for the reference) with a per-file timeout, so a hang or a driver crash costs one file.
+The pass rate of a collection is ``pass / (pass + mismatch + tool_failure)``: what is not the
+shader's own fault. Failures are grouped by cause (the first line of the error, with paths,
+numbers and quoted names normalised).
 
-Results are printed and written to ``OUT/compat.json`` and ``OUT/index.html`` (thumbnails of
-ours, the reference and their difference for each mismatch).
+Results are printed and written to ``OUT/compat.json`` (every file), ``OUT/index.html``
+(thumbnails of ours, the reference and their difference wherever pictures differ) and
+``OUT/table.md`` (the README's table).
 
 Run (each collection NAME=FOLDER, optionally @COMMIT for the report)::
 
@@ -47,6 +56,8 @@ Run (each collection NAME=FOLDER, optionally @COMMIT for the report)::
         --collection bookofshaders=/tmp/corpus/thebookofshaders@5a537e7 \\
         --collection lygia=/tmp/corpus/lygia_examples@e58928c --exclude 'lygia/*' \\
         [--out out/compat] [--limit N] [--only SUBSTRING] [--timeout 60]
+
+(README.md, "Shaders from other tools", says how the measured collections were fetched.)
 """
 
 from __future__ import annotations
@@ -316,6 +327,14 @@ class Outcome:
     bad_pixels: float | None = None
     seconds: float = 0.0
     thumbnails: list[str] = field(default_factory=list)
+
+
+_TAB = re.compile(r"(common|buffer[-_ ]?[a-d])\.(glsl|frag|fs)", re.I)
+
+
+def shadertoy_project(path: Path) -> bool:
+    """A file of a Shadertoy project saved as tabs (image.glsl beside common/bufferA.glsl)."""
+    return any(_TAB.fullmatch(p.name) for p in path.parent.iterdir() if p.is_file())
 
 
 def is_vertex_file(path: Path) -> bool:
@@ -806,6 +825,8 @@ class Runner:
             if any(job.path.with_suffix(s).is_file() for s in (".frag", ".fs")):
                 return result("skipped", "vertex stage of the fragment shader of the same name")
             return result("own_fault", "a vertex shader alone (nothing to draw it with)")
+        if shadertoy_project(job.path):
+            return result("skipped", "a Shadertoy multipass project (Common/Buffer A-D tabs)")
         if not functions:
             return result("own_fault", "not a shader on its own (no main or mainImage)")
         if job.inputs.model is not None:
@@ -1042,6 +1063,25 @@ def write_html(path: Path, report: dict[str, Any], outcomes: list[Outcome]) -> N
     path.write_text("\n".join(parts), encoding="utf-8")
 
 
+def markdown_table(report: dict[str, Any]) -> str:
+    """The README's compatibility table for ``report``."""
+    lines = [
+        "| collection | commit | pass rate | pass | mismatch | tool failure | own fault | "
+        "skipped | unverified |",
+        "|---|---|---|---|---|---|---|---|---|",
+    ]
+    for name, entry in report["collections"].items():
+        s = entry["summary"]
+        rate = "n/a" if s["pass_rate"] is None else f"{s['pass_rate']:.1%}"
+        commit = (entry["commit"] or "?")[:7]
+        lines.append(
+            f"| {name} | {commit} | **{rate}** ({s['pass']}/{s['counted']}) | {s['pass']} | "
+            f"{s['mismatch']} | {s['tool_failure']} | {s['own_fault']} | {s['skipped']} | "
+            f"{s['unverified']} |"
+        )
+    return "\n".join(lines) + "\n"
+
+
 def _tool_commit() -> str:
     """The tool's commit, ``+changes`` when src/ differs from it (other work in progress)."""
     import subprocess
@@ -1155,6 +1195,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     (args.out / "compat.json").write_text(json.dumps(report, indent=1), encoding="utf-8")
     write_html(args.out / "index.html", report, outcomes)
+    (args.out / "table.md").write_text(markdown_table(report), encoding="utf-8")
 
     print("\ncollection          pass rate        " + " ".join(f"{s:>12}" for s in STATUSES))
     for name, entry in report["collections"].items():
@@ -1172,7 +1213,7 @@ def main(argv: Sequence[str] | None = None) -> int:
     print("\nnot counted (shader's own fault, skipped, unverified):")
     for group in report["own_faults"]:
         print(f"  {group['count']:4}  {group['cause']}")
-    print(f"\nwritten: {args.out / 'compat.json'}, {args.out / 'index.html'}")
+    print(f"\nwritten: {args.out / 'compat.json'}, {args.out / 'index.html'}, table.md")
     return 0
 
 
