@@ -89,6 +89,7 @@ SHADER_SUFFIXES = (".frag", ".fs", ".glsl", ".vert", ".vs")
 IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".tga", ".gif", ".psd", ".bmp", ".hdr", ".exr")
 MODEL_SUFFIXES = (".obj", ".ply", ".stl", ".gltf", ".glb", ".off")
 
+FLAT = "a one-colour picture"  # the cause noted on a pass whose reference has one colour
 STATUSES = ("pass", "mismatch", "tool_failure", "own_fault", "skipped", "unverified")
 
 
@@ -911,7 +912,10 @@ class Runner:
             )
         worst, bad = compare(tool_image, ref["image"], alpha)
         if worst <= TOLERANCE:
-            return result("pass", max_diff=worst, bad_pixels=bad)
+            # a one-colour picture passes too, but says less: count those apart
+            channels = 4 if alpha else 3
+            flat = bool(np.ptp(np.nan_to_num(ref["image"][..., :channels]), axis=(0, 1)).max() == 0)
+            return result("pass", FLAT if flat else "", max_diff=worst, bad_pixels=bad)
         thumbs = self._thumbnails(job, tool_image, ref["image"], alpha)
         if self._unstable(job, reference, tool_image, ref["image"], alpha):
             return result(
@@ -992,6 +996,7 @@ def _excerpt(text: str, limit: int = 600) -> str:
 
 
 def summarise(outcomes: Iterable[Outcome]) -> dict[str, Any]:
+    outcomes = list(outcomes)
     counts = Counter(o.status for o in outcomes)
     counted = counts["pass"] + counts["mismatch"] + counts["tool_failure"]
     return {
@@ -999,6 +1004,7 @@ def summarise(outcomes: Iterable[Outcome]) -> dict[str, Any]:
         **{status: counts[status] for status in STATUSES},
         "counted": counted,
         "pass_rate": (counts["pass"] / counted) if counted else None,
+        "pass_flat": sum(1 for o in outcomes if o.status == "pass" and o.cause == FLAT),
     }
 
 
@@ -1204,6 +1210,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(
             f"{name:20}{rate:>7} ({s['pass']:>3}/{s['counted']:<3}) "
             + " ".join(f"{s[st]:>12}" for st in STATUSES)
+            + f"   ({s['pass_flat']} of the passes are one-colour pictures)"
         )
     print("\ntool failures and mismatches by cause:")
     for group in report["tool_failures"]:
