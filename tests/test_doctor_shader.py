@@ -8,6 +8,7 @@ checks the rows the report gives, through the Python API and the CLI.
 from __future__ import annotations
 
 import re
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -116,15 +117,20 @@ def test_learnopengl_report_finds_the_uniform_left_at_zero(files: Path) -> None:
 
 
 def test_the_report_matches_the_picture(files: Path) -> None:
-    """What the report calls missing is what makes the render black: set it and it is not."""
-    dark = sw.render(files / "lit.vert", files / "lit.frag", mesh="cube", size=(32, 32))
-    lit = sw.render(
-        files / "lit.vert",
-        files / "lit.frag",
-        mesh="cube",
-        size=(32, 32),
-        uniforms={"objectColor": "1,0.5,0.3"},
-    )
+    """What the report calls missing is what makes the render black: set it and it is not.
+    The render itself says so too, once, and names doctor."""
+    with pytest.warns(UserWarning, match=r"uniform objectColor never given a value") as said:
+        dark = sw.render(files / "lit.vert", files / "lit.frag", mesh="cube", size=(32, 32))
+    assert "doctor --shader" in str(said[0].message)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        lit = sw.render(
+            files / "lit.vert",
+            files / "lit.frag",
+            mesh="cube",
+            size=(32, 32),
+            uniforms={"objectColor": "1,0.5,0.3"},
+        )
     covered = dark[..., 3] > 0
     assert covered.any()
     assert np.abs(dark[covered, :3]).max() == 0.0
@@ -176,3 +182,20 @@ def test_uniform_block_members_are_reported(tmp_path: Path) -> None:
     assert rows["Matrices.projection"][0] == "fed"
     assert rows["Matrices.view"] == ("fed", builtin_meaning("view"))
     assert any("'Matrices'" in w and "other" in w for w in report.warnings)
+
+
+def test_the_unfed_warning_names_samplers_and_skips_what_is_fed(files: Path) -> None:
+    with pytest.warns(UserWarning, match=r"uniform iChannel0 never given a value.*0, 0, 0, 1"):
+        sw.render(fragment=files / "toy.glsl", size=(4, 4))  # iResolution, iTime: fed
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        sw.render(
+            fragment=files / "toy.glsl", size=(4, 4), uniforms={"iChannel0": files / "chan.png"}
+        )
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # an @ui default is a value
+        sw.render(
+            fragment="#version 330\nuniform float k; // @ui min=0 max=1 default=0.5\nout vec4 c;\n"
+            "void main() { c = vec4(k); }\n",
+            size=(2, 2),
+        )

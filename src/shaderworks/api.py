@@ -7,6 +7,7 @@ repeated calls with the same sources reuse the compiled program, buffers and tar
 from __future__ import annotations
 
 import os
+import warnings
 import weakref
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
@@ -379,6 +380,7 @@ class Renderer:
         self.target = lease_target(spec.size, (("color", color_format),), True, "screen")
         self._lease = weakref.finalize(self, return_target, self.target)
         self._samples: int | None = None  # fragments that passed in the last frame
+        self._unfed_said = False  # the unfed-uniforms warning is given once per renderer
 
     def close(self) -> None:
         """Give the render target back (the renderer cannot draw afterwards)."""
@@ -438,6 +440,26 @@ class Renderer:
             place=spec.place,
             count_samples=True,
         )
+        if not self._unfed_said:
+            self._unfed_said = True
+            unfed = gl_draw.unfed_uniforms(self.compiled, spec.uniforms, self.textures)
+            samplers = [n for n in unfed if is_sampler(self.compiled.uniforms[n].glsl_type)]
+            _warn_unfed(unfed, samplers)
+
+
+def _warn_unfed(names: Sequence[str], samplers: Sequence[str]) -> None:
+    if not names:
+        return
+    s = "s" if len(names) > 1 else ""
+    reads = "they read" if s else "it reads"
+    note = " (a sampler without a texture reads 0, 0, 0, 1)" if samplers else ""
+    warnings.warn(
+        f"uniform{s} {', '.join(names)} never given a value: {reads} 0{note}; give values "
+        "with --set NAME=VALUE (uniforms= in Python); `shaderworks doctor --shader FILE` "
+        "shows where every input comes from",
+        UserWarning,
+        stacklevel=5,
+    )
 
 
 def render(

@@ -461,6 +461,34 @@ def sampler_value_error(
     )
 
 
+def unfed_uniforms(
+    compiled: CompiledProgram, values: Mapping[str, object], textures: Mapping[str, object]
+) -> list[str]:
+    """Active uniforms nothing gives a value: not set, not fed by shaderworks, no ``// @ui``
+    default (they read 0), and samplers with no texture bound. A shader from another tool
+    that renders black usually has one (``objectColor`` in LearnOpenGL's first lighting
+    chapter)."""
+    given = {compiled.renamed.get(k, k) for k in values}
+    fed = {name for name, _info, _type in _builtin_plan(compiled)}
+    out: list[str] = []
+    for name, info in compiled.uniforms.items():
+        if name in given or name in fed or name in _CHANNEL_ARRAYS:
+            continue
+        if is_sampler(info.glsl_type):
+            if textures.get(name) is None:
+                out.append(name)
+            continue
+        control = compiled.controls.get(name)
+        if control is not None and control.default is not None:
+            continue
+        base = name.removesuffix("Resolution")
+        sampler = compiled.uniforms.get(base) if base != name else None
+        if sampler is not None and is_sampler(sampler.glsl_type):
+            continue  # the sampler's size: reported with the sampler when none is bound
+        out.append(name)
+    return sorted(out)
+
+
 def _depth_compare_for(texture: object, sampler_type: str) -> None:
     """A depth texture read by a ``sampler2DShadow`` compares (``<=``); read by a plain
     ``sampler2D`` it must not, or the sampler reads comparison results, not depths
