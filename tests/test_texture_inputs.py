@@ -572,3 +572,27 @@ def test_png_colour_key_transparency(tmp_path: Path, gl) -> None:
     Image.fromarray(grey, "L").save(tmp_path / "keyl.png", transparency=7)
     got = sample(str(tmp_path / "keyl.png"), (2, 1))
     np.testing.assert_allclose(got[0], [[7 / 255] * 3 + [0.0], [9 / 255] * 3 + [1.0]], atol=1e-6)
+
+
+def test_a_numpy_array_feeds_a_sampler(tmp_path: Path) -> None:
+    """The Python API takes an array for a sampler2D/sampler3D: its values, row 0 on top."""
+    data = np.arange(2 * 3 * 4, dtype=np.float32).reshape(2, 3, 4) / 24.0
+    shader = (
+        "#version 330\nuniform sampler2D tex;\nout vec4 c;\n"
+        "void main() { c = texelFetch(tex, ivec2(gl_FragCoord.xy), 0); }\n"
+    )
+    image = sw.render(fragment=shader, size=(3, 2), uniforms={"tex": data})
+    np.testing.assert_allclose(image, data, atol=1e-6)  # both row 0 on top
+    volume = np.linspace(0, 1, 2 * 2 * 2, dtype=np.float32).reshape(2, 2, 2)
+    shader3 = (
+        "#version 330\nuniform sampler3D vol;\nout vec4 c;\n"
+        "void main() { c = vec4(texelFetch(vol, ivec3(1, 0, 1), 0).r); }\n"
+    )
+    image = sw.render(fragment=shader3, size=(1, 1), uniforms={"vol": volume})
+    assert image[0, 0, 0] == pytest.approx(volume[1, 0, 1])
+    cube = (
+        "#version 330\nuniform samplerCube env;\nout vec4 c;\n"
+        "void main() { c = texture(env, vec3(1.0)); }\n"
+    )
+    with pytest.raises(sw.ShaderworksError, match="an array can feed a sampler2D or a sampler3D"):
+        sw.render(fragment=cube, size=(1, 1), uniforms={"env": data})

@@ -20,6 +20,7 @@ from shaderworks.diagnose import coverage_warning
 from shaderworks.errors import (
     InputError,
     OptionError,  # noqa: F401  # re-exported: shaderworks.api.OptionError, as before
+    UniformError,
     check_options,
     check_whole,
     did_you_mean,
@@ -345,13 +346,18 @@ def _choice(value: object, name: str, accepted: Sequence[str]) -> str:
 def _sampler_textures(
     compiled: CompiledProgram, uniforms: Mapping[str, object], place: str = "uniforms"
 ) -> dict:
-    """Sampler uniforms given a file path become textures loaded from that file."""
+    """Sampler uniforms given a file path become textures loaded from that file; a NumPy
+    array becomes a float texture of its values (sampler2D: (H, W[, C]), row 0 the top;
+    sampler3D: (D, H, W[, C]); C channels as given, so one channel reads (v, 0, 0, 1))."""
     from shaderworks.uniform_values import coerce_uniform
 
     textures = {}
     for name, value in uniforms.items():
         info = compiled.uniforms.get(name)
         if info is not None and is_sampler(info.glsl_type):
+            if isinstance(value, np.ndarray):
+                textures[name] = _array_texture(name, value, info.glsl_type, place)
+                continue
             if not isinstance(value, str | os.PathLike):
                 if not gl_draw.is_texture(value):  # a number would leave the sampler unbound
                     raise gl_draw.sampler_value_error(name, value, info.glsl_type, place)
@@ -361,6 +367,22 @@ def _sampler_textures(
             # a samplerCube gets a cube map, a sampler3D a volume, from the same file path
             textures[name] = texture_for_sampler(str(path), info.glsl_type, place=name)
     return textures
+
+
+def _array_texture(name: str, array: np.ndarray, sampler: str, place: str) -> object:
+    from shaderworks.gl.textures import texture_2d, texture_3d
+
+    where = f"{place}: {name}"
+    if sampler == "sampler2D":
+        return texture_2d(array, place=where)
+    if sampler == "sampler3D":
+        return texture_3d(array, place=where)
+    raise UniformError(
+        f"{name} is a {sampler}: an array can feed a sampler2D or a sampler3D only",
+        place=place,
+        hint=f"give {name} a file (a folder of six faces or a panorama for a samplerCube), "
+        "or a texture made in the GL layer",
+    )
 
 
 class Renderer:
