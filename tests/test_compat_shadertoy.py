@@ -231,7 +231,7 @@ void main() { color = vec4(0.25); }
 
 def test_prelude_declares_every_shadertoy_uniform() -> None:
     declared = [uniform for _, uniform in prelude() if uniform is not None]
-    assert sorted(declared) == sorted(SHADERTOY_UNIFORMS)
+    assert sorted(declared) == sorted((*SHADERTOY_UNIFORMS, "iGlobalTime"))
 
 
 def test_detect_shadertoy_evidence() -> None:
@@ -251,3 +251,19 @@ def test_a_wrong_main_image_signature_says_what_shadertoy_expects() -> None:
     with pytest.raises(GLSLError) as info:
         sw.check(fragment="void mainImage(out vec4 c, in vec2 p) { c = vec4(nope); }\n")
     assert info.value.hint is None
+
+
+def test_an_old_shader_with_iglobaltime_and_texture2d_runs(tmp_path: Path) -> None:
+    """Shaders from before 2017 say iGlobalTime for iTime (and WebGL 1's texture2D)."""
+    shader = (
+        "void mainImage(out vec4 fragColor, in vec2 fragCoord) {\n"
+        "    vec2 uv = fragCoord / iResolution.xy;\n"
+        "    fragColor = vec4(uv.x, texture2D(iChannel0, uv).g, fract(iGlobalTime), 1.0);\n"
+        "}\n"
+    )
+    channel = np.full((2, 2, 4), 0.75, np.float32)
+    image = sw.render(fragment=shader, size=(4, 2), time=2.25, uniforms={"iChannel0": channel})
+    x = (np.arange(4) + 0.5) / 4
+    np.testing.assert_allclose(image[0, :, 0], x, atol=1e-6)
+    np.testing.assert_allclose(image[..., 1], 0.75, atol=1e-6)
+    np.testing.assert_allclose(image[..., 2], 0.25, atol=1e-6)

@@ -4,6 +4,7 @@
 // declare itself. One declaration a line: the lines are picked by the uniform's name.
 // Samplers are highp: ES gives sampler2D lowp by default, and Mesa then reads textures in
 // 16-bit floats; desktop GPUs, where most Shadertoy shaders are written, read full floats.
+// iGlobalTime is iTime's name before 2017: older shaders (and hosts such as Kodi's) use it.
 precision highp float;
 precision highp int;
 precision highp sampler2D;
@@ -12,6 +13,7 @@ precision highp sampler3D;
 precision highp sampler2DArray;
 uniform vec3 iResolution;
 uniform float iTime;
+uniform float iGlobalTime;
 uniform float iTimeDelta;
 uniform int iFrame;
 uniform float iFrameRate;
