@@ -269,3 +269,23 @@ def test_an_es_shaders_own_line_directive_maps_errors_to_its_lines(
         sw.check(fragment=shader)
     line = 4 if version == "100" else 5  # the line of `void main`
     assert f"{shader.name}:{line}:" in str(info.value), str(info.value)
+
+
+@pytest.mark.parametrize(
+    ("body", "expected"),
+    [
+        ("gl_FragColor = texture(t, vec2(0.5));", 0.5),  # as Kodi's Shadertoy shaders write
+        ("c = vec4(0.25) + 0.0 * vec4(noise1(0.5));", 0.25),  # GLSL's noise, replaced
+    ],
+)
+def test_an_es_fragment_shader_with_legacy_calls_gets_a_matching_vertex_shader(
+    body: str, expected: float
+) -> None:
+    """Legacy built-ins up-convert an ES fragment shader to core GLSL; the generated
+    fullscreen vertex shader must follow it there, or the two do not link."""
+    shader = (
+        "#version 300 es\nprecision highp float;\nuniform highp sampler2D t;\n"
+        f"{'' if 'gl_FragColor' in body else 'out vec4 c;'}\nvoid main() {{ {body} }}\n"
+    )
+    image = sw.render(fragment=shader, size=(2, 2), uniforms={"t": np.full((1, 1, 4), 0.5)})
+    np.testing.assert_allclose(image, expected, atol=1e-3)

@@ -358,6 +358,16 @@ def prepare_stages(
                 place=given["geometry"].name,
                 hint="drop the option, or change the layout in the shader",
             )
+    generated_es = given["vertex"].name == "<fullscreen_es.vert>" and "fragment" in converted
+    if generated_es and _version_line(converted["fragment"].text)[1] != "es":
+        # the ES fragment shader was up-converted to core (it used legacy built-ins): the
+        # generated vertex shader follows it, or the two would not link
+        given["vertex"] = fullscreen_vertex_source()
+        pre["vertex"] = run_preprocessor("vertex", given["vertex"])
+        converted = {
+            **converted,
+            "vertex": legacy.convert_program({"vertex": pre["vertex"].text})["vertex"],
+        }
     _check_versions(converted, pre, given)
     stages: dict[Stage, StageSource] = {}
     for stage, conv in converted.items():
