@@ -471,7 +471,9 @@ void main() {
     np.testing.assert_allclose(np.load(tmp_path / "out.npy")[0, 0], [1.0, 4.0, 1.0, 1.0])
 
 
-def test_cli_texture_flags_are_u_tex_n(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> None:
+def test_cli_texture_flags_are_u_tex_n(
+    tmp_path: Path, monkeypatch: pytest.MonkeyPatch, capsys: pytest.CaptureFixture[str]
+) -> None:
     from shaderworks.cli.main import main
 
     Image.fromarray(np.full((3, 5), 51, dtype=np.uint8), "L").save(tmp_path / "a.png")
@@ -495,6 +497,14 @@ void main() {
     np.testing.assert_allclose(np.load("out.npy")[0, 0], [50.2, 31, 70, 20], atol=1e-5)
     # the n-th --texture and --set u_tex<n> must not both give one sampler
     assert main([*argv, "--texture", "a.png", "--set", "u_tex0=b.png"]) == 2
+    # more images than the shader reads: glslViewer ignores the extra ones, so do we (warning)
+    three = ["--texture", "a.png", "--texture", "b.png", "--texture", "a.png"]
+    capsys.readouterr()
+    assert main([*argv, *three]) == 0
+    assert "--texture a.png: the shaders declare no sampler u_tex2" in capsys.readouterr().err
+    np.testing.assert_allclose(np.load("out.npy")[0, 0], [50.2, 31, 70, 20], atol=1e-5)
+    # a name given by hand is still checked: a typo is an error, not a warning
+    assert main([*argv, "--set", "u_tex9=a.png"]) == 2
 
 
 # -- projects -------------------------------------------------------------------------------

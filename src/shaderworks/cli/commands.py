@@ -8,7 +8,13 @@ import sys
 from pathlib import Path
 from typing import TYPE_CHECKING, cast
 
-from shaderworks.cli.main import channel_values, parse_defines, parse_sets, uniform_values
+from shaderworks.cli.main import (
+    channel_values,
+    parse_defines,
+    parse_sets,
+    texture_values,
+    uniform_values,
+)
 from shaderworks.errors import InputError
 from shaderworks.progress import progress_bar
 
@@ -70,7 +76,7 @@ def _draw_from_args(args: argparse.Namespace):  # noqa: ANN202
         shader=args.shader,
         mesh=args.mesh,
         size=args.size or DEFAULT_SIZE,
-        uniforms=uniform_values(args),
+        uniforms=_shader_values(args),
         defines=parse_defines(args.defines),
         include_dirs=args.include_dirs,
         primitive=args.primitive,
@@ -118,6 +124,40 @@ _DRAW_OPTIONS: dict[str, object] = {
     "time": 0.0,
     "include_dirs": [],
 }
+
+
+def _shader_values(args: argparse.Namespace) -> dict[str, str]:
+    """:func:`uniform_values`, less the ``--texture`` images for ``u_tex<n>`` samplers the
+    shaders do not declare: glslViewer gives a shader every image on its command line and
+    ignores the ones it does not read (The Book of Shaders passes two to shaders reading
+    one), so an extra image is a warning here, not an error."""
+    import warnings
+
+    from shaderworks.glsl.declarations import declared_uniforms
+    from shaderworks.glsl.source import check_include_dirs, load_source, preprocess
+
+    values = uniform_values(args)
+    images = texture_values(args)
+    if not images:
+        return values
+    declared: set[str] = set()
+    for stage in ("vertex", "geometry", "fragment", "shader"):
+        given = getattr(args, stage, None)
+        if given:
+            source = load_source(given, label=f"{stage} shader")
+            text = preprocess(source, include_dirs=check_include_dirs(args.include_dirs)).text
+            declared.update(declared_uniforms(text))
+    set_by_hand = parse_sets(args.sets)
+    for name, file in images.items():
+        if name not in declared and name not in set_by_hand:
+            warnings.warn(
+                f"--texture {file}: the shaders declare no sampler {name}, so the image is not "
+                "used (as glslViewer ignores it)",
+                UserWarning,
+                stacklevel=2,
+            )
+            del values[name]
+    return values
 
 
 def _refuse_draw_options_with_project(args: argparse.Namespace, command: str = "render") -> None:
@@ -176,7 +216,7 @@ def _glslviewer_runner(args: argparse.Namespace):  # noqa: ANN202
         vertex=args.vertex,
         mesh=args.mesh,
         size=args.size or DEFAULT_SIZE,
-        uniforms=uniform_values(args),
+        uniforms=_shader_values(args),
         defines=defines,
         camera=args.camera,
         fps=fps,
