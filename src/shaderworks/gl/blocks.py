@@ -18,17 +18,16 @@ bytes change, and binds it to the block's binding point before the draw.
 from __future__ import annotations
 
 import ctypes
-import ctypes.util
 import warnings
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass, field
-from functools import cache
 
 import moderngl
 import numpy as np
 
 from shaderworks.gl.context import get_context
 from shaderworks.gl.program import CompiledProgram
+from shaderworks.gl.rawgl import gl_function
 from shaderworks.gl.session import session
 from shaderworks.glsl.blocks import BlockDeclaration, BlockMember, uniform_blocks
 from shaderworks.scene.frame import BUILTIN_UNIFORMS, FrameMatrices, builtin_value
@@ -78,37 +77,6 @@ class BlockPlan:
     zeros: list[tuple[int, moderngl.Buffer]] = field(default_factory=list)
 
 
-def _gl_function(name: str, restype: object, *argtypes: object) -> Callable[..., object] | None:
-    """A GL entry point of the current context through libGL, else eglGetProcAddress."""
-    return _lookup(name, restype, argtypes)
-
-
-@cache
-def _lookup(
-    name: str, restype: object, argtypes: tuple[object, ...]
-) -> Callable[..., object] | None:
-    address = None
-    libgl = ctypes.util.find_library("GL")
-    if libgl:
-        try:
-            address = ctypes.cast(getattr(ctypes.CDLL(libgl), name), ctypes.c_void_p).value
-        except (OSError, AttributeError):
-            address = None
-    if not address:
-        libegl = ctypes.util.find_library("EGL")
-        if libegl:
-            try:
-                loader = ctypes.CDLL(libegl).eglGetProcAddress
-            except (OSError, AttributeError):
-                return None
-            loader.restype = ctypes.c_void_p
-            loader.argtypes = [ctypes.c_char_p]
-            address = loader(name.encode())
-    if not address:
-        return None
-    return ctypes.CFUNCTYPE(restype, *argtypes)(address)  # type: ignore[arg-type]
-
-
 def queried_members(
     program: moderngl.Program, names: Mapping[str, BlockMember]
 ) -> dict[str, BlockMember] | None:
@@ -118,7 +86,7 @@ def queried_members(
     matrix strides and majority. A member the driver removed (``packed``) is left out. None
     when the driver's functions cannot be reached.
     """
-    get_indices = _gl_function(
+    get_indices = gl_function(
         "glGetUniformIndices",
         None,
         ctypes.c_uint,
@@ -126,7 +94,7 @@ def queried_members(
         ctypes.POINTER(ctypes.c_char_p),
         ctypes.POINTER(ctypes.c_uint),
     )
-    get_values = _gl_function(
+    get_values = gl_function(
         "glGetActiveUniformsiv",
         None,
         ctypes.c_uint,

@@ -21,16 +21,15 @@ from __future__ import annotations
 
 import contextlib
 import ctypes
-import ctypes.util
-from collections.abc import Callable, Iterator, Sequence
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
-from functools import cache
 
 import moderngl
 import numpy as np
 
 from shaderworks.errors import InputError
 from shaderworks.gl.context import get_context
+from shaderworks.gl.rawgl import gl_call as _gl_function
 from shaderworks.gl.session import session
 from shaderworks.vocabulary import COLOR_FORMATS, MAX_SIZE
 
@@ -54,65 +53,6 @@ _GL_TEXTURE_WRAP_T = 0x2803
 _GL_PIXEL_PACK_BUFFER = 0x88EB
 _GL_PIXEL_PACK_BUFFER_BINDING = 0x88ED
 _GL_PACK_ALIGNMENT = 0x0D05
-
-_GL_SIGNATURES: dict[str, tuple[object, tuple[object, ...]]] = {
-    "glGetIntegerv": (None, (ctypes.c_uint, ctypes.POINTER(ctypes.c_int))),
-    "glGenTextures": (None, (ctypes.c_int, ctypes.POINTER(ctypes.c_uint))),
-    "glDeleteTextures": (None, (ctypes.c_int, ctypes.POINTER(ctypes.c_uint))),
-    "glBindTexture": (None, (ctypes.c_uint, ctypes.c_uint)),
-    "glTexParameteri": (None, (ctypes.c_uint, ctypes.c_uint, ctypes.c_int)),
-    "glTexImage3D": (
-        None,
-        (ctypes.c_uint, ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int)
-        + (ctypes.c_int, ctypes.c_uint, ctypes.c_uint, ctypes.c_void_p),
-    ),
-    "glGetTexImage": (
-        None,
-        (ctypes.c_uint, ctypes.c_int, ctypes.c_uint, ctypes.c_uint, ctypes.c_void_p),
-    ),
-    "glBindFramebuffer": (None, (ctypes.c_uint, ctypes.c_uint)),
-    "glBindBuffer": (None, (ctypes.c_uint, ctypes.c_uint)),
-    "glPixelStorei": (None, (ctypes.c_uint, ctypes.c_int)),
-    "glFramebufferTexture": (None, (ctypes.c_uint, ctypes.c_uint, ctypes.c_uint, ctypes.c_int)),
-    "glCheckFramebufferStatus": (ctypes.c_uint, (ctypes.c_uint,)),
-    "glCopyImageSubData": (
-        None,
-        (ctypes.c_uint, ctypes.c_uint, ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int)
-        + (ctypes.c_uint, ctypes.c_uint, ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int)
-        + (ctypes.c_int, ctypes.c_int, ctypes.c_int),
-    ),
-}
-
-
-@cache
-def _gl_function(name: str) -> Callable[..., object]:
-    """A core GL entry point for the current context, typed for ctypes.
-
-    Looked up in the libGL that glcontext loaded for the context (the same library, so the
-    same dispatch), then through ``eglGetProcAddress``. Only the functions moderngl lacks
-    (layered depth, cube copies) go this way, always with the context's objects (``.glo``).
-    """
-    restype, argtypes = _GL_SIGNATURES[name]
-    address = None
-    libgl = ctypes.util.find_library("GL")
-    if libgl:
-        try:
-            address = ctypes.cast(getattr(ctypes.CDLL(libgl), name), ctypes.c_void_p).value
-        except (OSError, AttributeError):
-            address = None
-    if not address:
-        libegl = ctypes.util.find_library("EGL")
-        if libegl:
-            loader = ctypes.CDLL(libegl).eglGetProcAddress
-            loader.restype = ctypes.c_void_p
-            loader.argtypes = [ctypes.c_char_p]
-            address = loader(name.encode())
-    if not address:
-        raise InputError(
-            f"the OpenGL driver has no {name}, which layered render targets need",
-            hint="use targets without layers, or run `shaderworks doctor`",
-        )
-    return ctypes.CFUNCTYPE(restype, *argtypes)(address)  # type: ignore[arg-type]
 
 
 def _get_integer(pname: int) -> int:

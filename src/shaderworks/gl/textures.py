@@ -22,8 +22,8 @@ import numpy as np
 from shaderworks.errors import InputError, UniformError
 from shaderworks.filekinds import file_kind
 from shaderworks.gl.context import capabilities, get_context
+from shaderworks.gl.rawgl import gl_call as _gl_function  # the GL calls moderngl lacks
 from shaderworks.gl.session import session
-from shaderworks.gl.targets import _gl_function  # the raw GL calls moderngl lacks
 from shaderworks.io.images import (
     find_cube_faces,
     load_cube_faces,
