@@ -64,6 +64,7 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import dataclasses
 import fnmatch
 import html
 import io
@@ -233,9 +234,14 @@ def resolve_includes(
 class Inputs:
     """What the shader's home tool is given beside the fragment shader."""
 
-    images: list[Path] = field(default_factory=list)
+    images: list[Path] = field(default_factory=list)  # u_tex0, u_tex1 ... in order
+    named: dict[str, Path] = field(default_factory=dict)  # glslViewer's -u_noise FILE
     vertex: Path | None = None
     model: Path | None = None
+    cubemap: Path | None = None  # glslViewer's -C environment map
+
+    def all_images(self) -> list[Path]:
+        return [*self.images, *self.named.values()]
 
 
 def makefile_inputs(root: Path) -> dict[Path, Inputs]:
@@ -254,24 +260,38 @@ def makefile_inputs(root: Path) -> dict[Path, Inputs]:
             words = line.split()
             if not words or words[0] != "glslViewer":
                 continue
-            files = [w for w in words[1:] if not w.startswith("-") and "." in w]
-            frags = [w for w in files if w.endswith((".frag", ".fs"))]
-            if not frags:
-                continue
             inputs = Inputs()
-            for word in files:
+            frag = None
+            rest = iter(words[1:])
+            for word in rest:
+                if word in ("-w", "-h", "-e", "-E", "-x", "-y", "-C"):  # options with a value
+                    value = next(rest, "")
+                    if word == "-C":
+                        inputs.cubemap = (makefile.parent / value).resolve()
+                    continue
+                if re.fullmatch(r"-[A-Za-z_]\w+", word):  # -u_noise FILE names a texture
+                    value = next(rest, "")
+                    if value.lower().endswith(IMAGE_SUFFIXES):
+                        inputs.named[word[1:]] = (makefile.parent / value).resolve()
+                    continue
+                if word.startswith("-") or "." not in word:
+                    continue
                 path = (makefile.parent / word).resolve()
-                if word.lower().endswith(IMAGE_SUFFIXES):
+                if word.endswith((".frag", ".fs")):
+                    frag = frag or path
+                elif word.lower().endswith(IMAGE_SUFFIXES):
                     inputs.images.append(path)
                 elif word.lower().endswith(MODEL_SUFFIXES):
                     inputs.model = path
                 elif word.endswith((".vert", ".vs")):
                     inputs.vertex = path
-            runs[(makefile.parent / frags[0]).resolve()].append(inputs)
+            if frag is None:
+                continue
+            runs[frag].append(inputs)
     found = {}
     for frag, options in runs.items():
         flat = [o for o in options if o.model is None]
-        found[frag] = next((o for o in flat if o.images), flat[0] if flat else options[0])
+        found[frag] = next((o for o in flat if o.all_images()), flat[0] if flat else options[0])
     return found
 
 
@@ -338,6 +358,10 @@ def shadertoy_project(path: Path) -> bool:
     return any(_TAB.fullmatch(p.name) for p in path.parent.iterdir() if p.is_file())
 
 
+def _can_stand_in(path: Path) -> bool:
+    return path.suffix.lower() in (".png", ".jpg", ".jpeg", ".tga", ".gif", ".bmp")
+
+
 def is_vertex_file(path: Path) -> bool:
     """``x.vert``, ``x.vs``, and ``x.vert.glsl`` as Kodi and others name them."""
     return any(suffix.lower() in (".vert", ".vs") for suffix in path.suffixes[-2:])
@@ -398,6 +422,7 @@ class Reference:
     uniforms: dict[str, Any]
     images: dict[str, str]  # sampler -> image file
     attributes: dict[str, str] = field(default_factory=dict)
+    scrub: bool = False  # draw an unrelated shader first (a stability check)
 
 
 class ReferenceError_(Exception):
@@ -475,6 +500,8 @@ def reference_render(reference: Reference, size: tuple[int, int]) -> dict[str, A
             texture.repeat_x = texture.repeat_y = True
             textures[name] = (texture, dims)
             released.append(texture)
+        if reference.scrub:
+            _scrub(ctx, size)
         for draw in reference.passes:  # a buffer not drawn yet this frame reads as zeros
             if draw.target is not None:
                 blank = ctx.texture(draw.size or size, 4, dtype="f4")
@@ -546,6 +573,30 @@ def reference_render(reference: Reference, size: tuple[int, int]) -> dict[str, A
                 item.release()
         _ = ctx.error  # read (and so clear) what releasing left, not to blame the next shader
     return {"image": None if image is None else image.copy(), "unfed": unfed, "unset": unset}
+
+
+def _scrub(ctx: Any, size: tuple[int, int]) -> None:
+    """Draw an unrelated busy shader: a picture that changes after it reads what it should not."""
+    import moderngl
+
+    program = ctx.program(
+        vertex_shader="#version 330\nin vec2 p;\nvoid main() { gl_Position = vec4(p, 0.0, 1.0); }",
+        fragment_shader="#version 330\nout vec4 c;\nvoid main() {\n"
+        "    vec4 v = gl_FragCoord.xyxy * vec4(12.9898, 78.233, 39.34, 11.13);\n"
+        "    v = fract(sin(v) * 43758.5);\n"
+        "    for (int i = 0; i < 8; i++) v = fract(v.yzwx * 7.31 + v);\n"
+        "    c = v;\n}\n",
+    )
+    vbo = ctx.buffer(np.array([-1, -1, 3, -1, -1, 3], "f4").tobytes())
+    vao = ctx.vertex_array(program, [(vbo, "2f", "p")])
+    color = ctx.texture(size, 4, dtype="f4")
+    fbo = ctx.framebuffer([color])
+    fbo.use()
+    vao.render(moderngl.TRIANGLES, vertices=3)
+    ctx.finish()
+    _RESTING.use()
+    for item in (vao, program, vbo, fbo, color):
+        item.release()
 
 
 _SAMPLER_TYPES = {0x8B5E, 0x8B5F, 0x8B60, 0x8DCA, 0x8DCF, 0x8DD2, 0x8DD7}  # 2D,3D,cube,i/u
@@ -672,8 +723,10 @@ def build_reference(job: Job, body: str) -> tuple[Reference, bool]:
     version, profile, rest = version_of(body)
     code = strip_comments(rest)
     images = {f"u_tex{i}": str(p) for i, p in enumerate(job.inputs.images)}
+    images.update({name: str(p) for name, p in job.inputs.named.items()})
     if job.shadertoy_main:
         images = {f"iChannel{i}": str(p) for i, p in enumerate(job.inputs.images)}
+        images.update({name: str(p) for name, p in job.inputs.named.items()})
         # Shadertoy compiles image shaders as GLSL ES 3.00 (WebGL 2) with its own main
         version_line = "#version 300 es"
         declared = declared_uniforms(code)
@@ -784,9 +837,10 @@ def mismatch_kind(ours: np.ndarray, reference: np.ndarray, alpha: bool) -> str:
 class Runner:
     """Holds the two child processes: the tool's and the reference's."""
 
-    def __init__(self, timeout: float, thumbs: Path | None) -> None:
+    def __init__(self, timeout: float, thumbs: Path | None, stand_ins: Path | None = None) -> None:
         from shaderworks.gl.worker import ProcessGLWorker
 
+        self.stand_ins = stand_ins  # where stand-ins for missing images go (None: none)
         self.tool = ProcessGLWorker(name="compat-tool")
         self.reference = ProcessGLWorker(name="compat-reference")
         self.timeout = timeout
@@ -802,6 +856,8 @@ class Runner:
         names = "iChannel" if job.shadertoy_main else "u_tex"
         for i, image in enumerate(job.inputs.images):
             argv += ["--set", f"{names}{i}={image}"]
+        for name, image in job.inputs.named.items():
+            argv += ["--set", f"{name}={image}"]
         if job.inputs.vertex is not None:
             argv += ["--vertex", str(job.inputs.vertex), "--mesh", "quad"]
         return argv
@@ -815,7 +871,10 @@ class Runner:
     def _run(self, job: Job) -> Outcome:
         from shaderworks.errors import GLWorkerError
 
+        note = ""
+
         def result(status: str, cause: str = "", detail: str = "", **extra: Any) -> Outcome:
+            detail = "; ".join(t for t in (note, detail) if t)
             return Outcome(
                 job.collection, job.name, list(job.conventions), status, cause, detail, **extra
             )
@@ -832,7 +891,22 @@ class Runner:
             return result("own_fault", "not a shader on its own (no main or mainImage)")
         if job.inputs.model is not None:
             return result("skipped", "draws a 3D model (the reference draws fullscreen only)")
-        missing = [p for p in job.inputs.images if not p.is_file()]
+        if job.inputs.cubemap is not None:
+            return result("skipped", "a glslViewer environment cube map (-C): not in the reference")
+        missing = [p for p in job.inputs.all_images() if not p.is_file()]
+        if missing and self.stand_ins is not None and all(_can_stand_in(p) for p in missing):
+            # the picture's content does not matter to the comparison, only that both renders
+            # get the same one: a generated image stands in for one the snapshot lacks
+            given = dataclasses.replace(
+                job.inputs,
+                images=[p if p.is_file() else self._stand_in(p) for p in job.inputs.images],
+                named={
+                    k: p if p.is_file() else self._stand_in(p) for k, p in job.inputs.named.items()
+                },
+            )
+            job = dataclasses.replace(job, inputs=given)
+            note = "stand-in images for " + ", ".join(p.name for p in missing)
+            missing = []
         if missing:
             return result(
                 "own_fault",
@@ -945,22 +1019,44 @@ class Runner:
             thumbnails=thumbs,
         )
 
+    def _stand_in(self, missing: Path) -> Path:
+        """A generated RGBA image (97x61: odd, not square) in place of ``missing``."""
+        from PIL import Image
+
+        assert self.stand_ins is not None
+        path = self.stand_ins / (missing.stem + ".png")
+        if not path.is_file():
+            y, x = np.mgrid[0:61, 0:97]
+            pixels = np.stack(
+                [x * 255 // 96, y * 255 // 60, (x * 7 + y * 13) % 256, 255 + 0 * x], -1
+            )
+            Image.fromarray(pixels.astype(np.uint8), "RGBA").save(path)
+        return path
+
     def _unstable(
         self, job: Job, reference: Reference, ours: np.ndarray, theirs: np.ndarray, alpha: bool
     ) -> bool:
-        """Draw both again: does either picture change? (Seen with llvmpipe: a shader whose
-        first draw in a process differs from its later ones, in plain moderngl too.)"""
+        """Draw both again, and the reference once more after an unrelated draw: does any
+        picture change? (Seen on llvmpipe, in plain moderngl too: lygia's color_ryb.frag
+        draws differently depending on what the process drew before.)"""
         try:
             again = self.reference.call(reference_render, reference, SIZE, timeout=self.timeout)
+            scrubbed = self.reference.call(
+                reference_render,
+                dataclasses.replace(reference, scrub=True),
+                SIZE,
+                timeout=self.timeout,
+            )
             status, _, ours_again = self.tool.call(
                 tool_render, self.tool_argv(job), timeout=self.timeout
             )
         except Exception:
             return False
-        if again["image"] is None or ours_again is None or status != 0:
+        if again["image"] is None or scrubbed["image"] is None or ours_again is None or status:
             return False
         return (
             compare(again["image"], theirs, alpha)[0] > TOLERANCE
+            or compare(scrubbed["image"], theirs, alpha)[0] > TOLERANCE
             or compare(ours_again, ours, alpha)[0] > TOLERANCE
         )
 
@@ -1134,7 +1230,7 @@ def jobs_for(name: str, root: Path, excludes: Sequence[str]) -> list[Job]:
         if given.vertex is None and path.suffix.lower() in (".frag", ".fs"):
             for suffix in (".vert", ".vs"):
                 if path.with_suffix(suffix).is_file():
-                    given = Inputs(given.images, path.with_suffix(suffix), given.model)
+                    given = dataclasses.replace(given, vertex=path.with_suffix(suffix))
         jobs.append(Job(name, root, path, text, found, needs_main, given))
     return jobs
 
@@ -1159,11 +1255,20 @@ def main(argv: Sequence[str] | None = None) -> int:
     parser.add_argument("--limit", type=int, default=None, help="first N files per collection")
     parser.add_argument("--only", default=None, help="files whose path contains this")
     parser.add_argument("--timeout", type=float, default=60.0, help="seconds per render")
+    parser.add_argument(
+        "--no-stand-ins",
+        action="store_true",
+        help="count a shader whose input image is missing from the collection as its own fault "
+        "(default: a generated image stands in for a missing PNG/JPEG, the same for both renders)",
+    )
     args = parser.parse_args(argv)
 
     thumbs = args.out / "thumbs"
     thumbs.mkdir(parents=True, exist_ok=True)
-    runner = Runner(args.timeout, thumbs)
+    stand_ins = None if args.no_stand_ins else args.out / "stand-ins"
+    if stand_ins is not None:
+        stand_ins.mkdir(parents=True, exist_ok=True)
+    runner = Runner(args.timeout, thumbs, stand_ins)
     outcomes: list[Outcome] = []
     report: dict[str, Any] = {
         "date": time.strftime("%Y-%m-%d %H:%M UTC", time.gmtime()),
