@@ -22,6 +22,7 @@ if TYPE_CHECKING:
     import numpy as np
 
     from shaderworks.gl.program import CompiledProgram
+    from shaderworks.project.runner import ProjectRunner
     from shaderworks.scene.camera import Camera
     from shaderworks.vocabulary import StageName
 
@@ -267,6 +268,21 @@ def _refuse_output_over_inputs(output: Path, args: argparse.Namespace) -> None:
             )
 
 
+def _write_runner(runner: ProjectRunner, output: Path, frames: int, fps: float) -> int:
+    """Render ``frames`` frames of a project runner into ``output`` (an image or an
+    animation, as its suffix says) and print where it went."""
+    from shaderworks.io.writers import output_kind, write_image
+
+    runner.animation_frames = frames  # a turntable orbits once over what is rendered
+    read = runner.render_frame_uint8 if eight_bit_output(output) else runner.render_frame
+    if output_kind(output) == "image" and frames == 1:
+        write_image(output, read(0, fps=fps))
+    else:
+        render_animation((read(i, fps=fps) for i in range(frames)), frames, output, fps)
+    print(output)
+    return 0
+
+
 def cmd_render(args: argparse.Namespace) -> int:
     from shaderworks import api
     from shaderworks.io.writers import check_output_path, output_kind, write_image
@@ -291,28 +307,11 @@ def cmd_render(args: argparse.Namespace) -> int:
             camera_place="--camera",
         )
         frames = args.frames or (runner.frames if kind != "image" else 1)
-        fps = args.fps or runner.fps
-        runner.animation_frames = frames  # a turntable orbits once over what is rendered
-        read = runner.render_frame_uint8 if eight_bit else runner.render_frame
-        if kind == "image" and frames == 1:
-            write_image(output, read(0, fps=fps))
-        else:
-            render_animation((read(i, fps=fps) for i in range(frames)), frames, output, fps)
-        print(output)
-        return 0
+        return _write_runner(runner, output, frames, args.fps or runner.fps)
 
     glslviewer = _glslviewer_runner(args)
     if glslviewer is not None:  # glslViewer's BUFFER_n / POSTPROCESSING passes: a project
-        frames = args.frames or 1
-        fps = args.fps or 30.0
-        glslviewer.animation_frames = frames
-        read = glslviewer.render_frame_uint8 if eight_bit else glslviewer.render_frame
-        if kind == "image" and frames == 1:
-            write_image(output, read(0, fps=fps))
-        else:
-            render_animation((read(i, fps=fps) for i in range(frames)), frames, output, fps)
-        print(output)
-        return 0
+        return _write_runner(glslviewer, output, args.frames or 1, args.fps or 30.0)
 
     spec = _draw_from_args(args)
     renderer = api.Renderer(spec, color_format="rgba8" if eight_bit else "rgba32f")
