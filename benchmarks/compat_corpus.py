@@ -737,6 +737,11 @@ def build_reference(job: Job, body: str) -> tuple[Reference, bool]:
             "precision mediump sampler3D;",
         ]
         prelude += [decl for name, decl in _SHADERTOY_DECLS.items() if name not in declared]
+        # iGlobalTime: Shadertoy's iTime before 2017 (Kodi's host still declares it)
+        if re.search(r"\biGlobalTime\b", code) and not re.search(
+            r"(#\s*define|\bfloat)\s+iGlobalTime\b", code
+        ):
+            prelude.append("uniform float iGlobalTime;")
         fragment = "\n".join(prelude) + "\n#line 1\n" + rest
         fragment += (
             "\nout vec4 reference_color;\n"
