@@ -7,6 +7,7 @@ layers, bottom up::
 
     errors, names, hooks, ...   leaf modules any layer may use
     glsl/  scene/  io/          no GL, no renderer, no project, no CLI
+    reference/                  the ray-traced truth: no GL either (may use the three above)
     gl/                         the one layer that imports moderngl
     noise/  rng/                reach the GL layer directly, never the API
     api, project/, preview, gallery, gui, cli/   the top
@@ -28,12 +29,13 @@ PACKAGE = Path(__file__).resolve().parents[1] / "src" / "shaderworks"
 
 # Targets named by their first component below shaderworks; "" is the package itself.
 _ABOVE_GL = {"api", "explain", "project", "cli", "preview", "gallery", "gui", ""}
-_ABOVE_SCENE = _ABOVE_GL | {"gl", "noise", "rng"}
+_ABOVE_SCENE = _ABOVE_GL | {"gl", "noise", "rng", "reference"}
 FORBIDDEN: dict[str, set[str]] = {
     "glsl": _ABOVE_SCENE,
     "scene": _ABOVE_SCENE,
     "io": _ABOVE_SCENE,
-    "gl": _ABOVE_GL | {"noise", "rng"},
+    "reference": _ABOVE_SCENE,  # its own layer, beside glsl/ and scene/, below gl/
+    "gl": _ABOVE_GL | {"noise", "rng", "reference"},
     "noise": _ABOVE_GL,
     "rng": _ABOVE_GL,
 }
@@ -164,6 +166,7 @@ def test_lower_layers_import_without_gl_or_the_api() -> None:
         "import sys\n"
         "import shaderworks.scene, shaderworks.scene.mesh, shaderworks.glsl.source\n"
         "import shaderworks.glsl.legacy, shaderworks.project.schema, shaderworks.io.writers\n"
+        "import shaderworks.reference\n"
         "bad = [m for m in sys.modules if m.split('.')[0] == 'moderngl'\n"
         "       or m in ('shaderworks.api', 'shaderworks.preview')\n"
         "       or m.startswith('shaderworks.gl.')]\n"

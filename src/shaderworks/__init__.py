@@ -28,12 +28,14 @@ __all__ = [
     "ProcessGLWorker",
     "gl_session",
     "explain_shader",
+    "reference",
 ]
 
 from shaderworks import hooks as _hooks
 from shaderworks.errors import GLSLError, ShaderworksError
 
 if TYPE_CHECKING:
+    from shaderworks import reference
     from shaderworks.api import capture, check, load_mesh, render
     from shaderworks.explain import explain_shader
     from shaderworks.gl import gl_session
@@ -57,6 +59,7 @@ _LAZY = {
     "ProcessGLWorker": "shaderworks.gl.worker",
     "gl_session": "shaderworks.gl",
     "explain_shader": "shaderworks.explain",
+    "reference": "shaderworks.reference",  # a subpackage: sw.reference.ambient_occlusion
 }
 
 
@@ -67,7 +70,8 @@ def __getattr__(name: str) -> Any:
         raise AttributeError(f"module 'shaderworks' has no attribute {name!r}")
     import importlib
 
-    return getattr(importlib.import_module(module), name)
+    loaded = importlib.import_module(module)
+    return loaded if module == f"shaderworks.{name}" else getattr(loaded, name)
 
 
 def _mesh_png(mesh: Mesh) -> bytes:
