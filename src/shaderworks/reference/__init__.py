@@ -13,19 +13,27 @@ from __future__ import annotations
 
 from .ao import AOResult, ambient_occlusion, ambient_occlusion_points
 from .compare import ImageComparison, compare_images
+from .cube import sample_cube
+from .refraction import RefractionResult, Sphere, fresnel_dielectric, refract_rays, refraction
 from .scene import Hits, Scene, SceneObject, View, camera_rays, primary_hits, scene_scale
 
 __all__ = [
     "AOResult",
     "Hits",
     "ImageComparison",
+    "RefractionResult",
     "Scene",
     "SceneObject",
+    "Sphere",
     "View",
     "ambient_occlusion",
     "ambient_occlusion_points",
     "camera_rays",
     "compare_images",
+    "fresnel_dielectric",
     "primary_hits",
+    "refract_rays",
+    "refraction",
+    "sample_cube",
     "scene_scale",
 ]
