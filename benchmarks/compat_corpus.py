@@ -91,6 +91,7 @@ IMAGE_SUFFIXES = (".png", ".jpg", ".jpeg", ".tga", ".gif", ".psd", ".bmp", ".hdr
 MODEL_SUFFIXES = (".obj", ".ply", ".stl", ".gltf", ".glb", ".off")
 
 FLAT = "a one-colour picture"  # the cause noted on a pass whose reference has one colour
+NAN_BOTH = "NaN in both pictures"  # a pass that proves little
 STATUSES = ("pass", "mismatch", "tool_failure", "own_fault", "skipped", "unverified")
 
 
@@ -239,6 +240,7 @@ class Inputs:
     vertex: Path | None = None
     model: Path | None = None
     cubemap: Path | None = None  # glslViewer's -C environment map
+    stand_in_samplers: bool = False  # named holds generated images for unfed u_texN/iChannelN
 
     def all_images(self) -> list[Path]:
         return [*self.images, *self.named.values()]
@@ -423,6 +425,7 @@ class Reference:
     images: dict[str, str]  # sampler -> image file
     attributes: dict[str, str] = field(default_factory=dict)
     scrub: bool = False  # draw an unrelated shader first (a stability check)
+    mipmapped: tuple[str, ...] = ()  # samplers filtered with mipmaps (Shadertoy's default)
 
 
 class ReferenceError_(Exception):
@@ -454,22 +457,25 @@ def _load_image(path: str) -> tuple[np.ndarray, tuple[int, int]]:
     return np.ascontiguousarray(rgba[::-1]), (rgba.shape[1], rgba.shape[0])
 
 
-def _fit(value: Any, member: Any) -> Any:
-    """``value`` shaped for the uniform ``member`` (vector widths padded with 0 or cut)."""
-    width = member.dimension
-    if member.array_length > 1:
-        items = list(value) if isinstance(value, list | tuple) else [value]
-        rows = [_fit_one(v, width) for v in items][: member.array_length]
-        while len(rows) < member.array_length:
-            rows.append(_fit_one(0.0, width))
-        return rows
-    return _fit_one(value, width)
+_INT_TYPES = {0x1404, 0x8B53, 0x8B54, 0x8B55, 0x8B56, 0x8B57, 0x8B58, 0x8B59}  # int, bool
+_UINT_TYPES = {0x1405, 0x8DC6, 0x8DC7, 0x8DC8}
 
 
-def _fit_one(value: Any, width: int) -> Any:
-    values = list(value) if isinstance(value, list | tuple) else [value]
-    values = (values + [0.0] * width)[:width]
-    return values[0] if width == 1 else tuple(values)
+def _set_uniform(member: Any, value: Any) -> None:
+    """Write ``value`` into the uniform ``member``: a tuple is a vector (padded with 0 or cut
+    to its width), a list an array (cut to the active length moderngl reports), numbers
+    converted to its type; written as bytes, since moderngl's ``value`` refuses ints for
+    floats and lists for float arrays."""
+    gl_type = getattr(member, "gl_type", None)
+    dtype = "i4" if gl_type in _INT_TYPES else "u4" if gl_type in _UINT_TYPES else "f4"
+    width, count = member.dimension, max(1, member.array_length)
+    rows = value if isinstance(value, list) else [value]  # lists are arrays, tuples vectors
+    flat: list[float] = []
+    for row in rows[:count]:
+        items = list(row) if isinstance(row, list | tuple) else [row]
+        flat += (items + [0.0] * width)[:width]
+    flat += [0.0] * (width * count - len(flat))
+    member.write(np.asarray(flat, dtype=np.float64).astype(dtype).tobytes())
 
 
 def reference_render(reference: Reference, size: tuple[int, int]) -> dict[str, Any]:
@@ -491,12 +497,16 @@ def reference_render(reference: Reference, size: tuple[int, int]) -> dict[str, A
     textures: dict[str, tuple[Any, tuple[int, int]]] = {}
     unfed: list[str] = []
     unset: list[str] = []  # active uniforms the reference has no value for (left 0)
+    unfed_2d: list[str] = []  # the sampler2D ones among the unfed
     image = None
     try:
         for name, path in reference.images.items():
             data, dims = _load_image(path)
             texture = ctx.texture(dims, 4, data.tobytes(), dtype="f4")
             texture.filter = (moderngl.LINEAR, moderngl.LINEAR)
+            if name in reference.mipmapped:
+                texture.build_mipmaps()
+                texture.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
             texture.repeat_x = texture.repeat_y = True
             textures[name] = (texture, dims)
             released.append(texture)
@@ -524,6 +534,8 @@ def reference_render(reference: Reference, size: tuple[int, int]) -> dict[str, A
                     if bound is None:
                         if name not in reference.uniforms:
                             unfed.append(name)
+                            if getattr(member, "gl_type", None) == _SAMPLER_2D:
+                                unfed_2d.append(name)
                         continue
                     bound[0].use(unit)
                     member.value = unit
@@ -539,8 +551,7 @@ def reference_render(reference: Reference, size: tuple[int, int]) -> dict[str, A
                 if value is None:
                     unset.append(name)
                     continue
-                with contextlib.suppress(Exception):  # a type the shader chose oddly
-                    member.value = _fit(value, member)
+                _set_uniform(member, value)
             content = []
             for name in program:
                 if isinstance(program[name], moderngl.Attribute):
@@ -572,7 +583,12 @@ def reference_render(reference: Reference, size: tuple[int, int]) -> dict[str, A
             with contextlib.suppress(Exception):
                 item.release()
         _ = ctx.error  # read (and so clear) what releasing left, not to blame the next shader
-    return {"image": None if image is None else image.copy(), "unfed": unfed, "unset": unset}
+    return {
+        "image": None if image is None else image.copy(),
+        "unfed": unfed,
+        "unfed_2d": unfed_2d,
+        "unset": unset,
+    }
 
 
 def _scrub(ctx: Any, size: tuple[int, int]) -> None:
@@ -599,6 +615,7 @@ def _scrub(ctx: Any, size: tuple[int, int]) -> None:
         item.release()
 
 
+_SAMPLER_2D = 0x8B5E
 _SAMPLER_TYPES = {0x8B5E, 0x8B5F, 0x8B60, 0x8DCA, 0x8DCF, 0x8DD2, 0x8DD7}  # 2D,3D,cube,i/u
 
 
@@ -752,7 +769,9 @@ def build_reference(job: Job, body: str) -> tuple[Reference, bool]:
             "}\n"
         )
         vertex = reference_vertex(version_line, True, [])
-        return Reference([Pass(vertex, fragment)], {}, images), False
+        # Shadertoy's channel defaults: filter "mipmap", wrap "repeat", vflip on
+        channels = tuple(f"iChannel{i}" for i in range(4))
+        return Reference([Pass(vertex, fragment)], {}, images, mipmapped=channels), False
     if re.search(
         r"\b(u_doubleBuffer\d+|DOUBLE_BUFFER_\d+|u_scene\w*|POSTPROCESSING|u_pyramid\d+|PYRAMID_\d+|u_flood\d+|FLOOD_\d+)\b",
         code,
@@ -877,6 +896,10 @@ class Runner:
         from shaderworks.errors import GLWorkerError
 
         note = ""
+        if job.inputs.stand_in_samplers:
+            note = "stand-in images for " + ", ".join(
+                n for n, p in job.inputs.named.items() if p.name == "sampler-stand-in.png"
+            )
 
         def result(status: str, cause: str = "", detail: str = "", **extra: Any) -> Outcome:
             detail = "; ".join(t for t in (note, detail) if t)
@@ -966,6 +989,21 @@ class Runner:
 
         if ref is not None and ref["unfed"]:
             names = ", ".join(ref["unfed"])
+            standable = all(
+                re.fullmatch(r"u_tex\d+|iChannel[0-3]", n) and n in ref["unfed_2d"]
+                for n in ref["unfed"]
+            )
+            if self.stand_ins is not None and standable and not job.inputs.stand_in_samplers:
+                # measure it with a generated image in each channel, the same for both renders
+                named = dict(job.inputs.named)
+                for name in ref["unfed"]:
+                    named[name] = self._stand_in(Path("sampler-stand-in.png"))
+                given = dataclasses.replace(job.inputs, named=named, stand_in_samplers=True)
+                outcome = self._run(dataclasses.replace(job, inputs=given))
+                outcome.detail = "; ".join(t for t in (note, outcome.detail) if t)
+                if outcome.status in ("mismatch", "tool_failure"):
+                    outcome.cause += " (with stand-in images)"
+                return outcome
             return result("own_fault", "needs an input texture nobody gives it", f"sampler {names}")
         tool_image = None
         tool_error = answers.get("tool_error")
@@ -994,7 +1032,9 @@ class Runner:
             # a one-colour picture passes too, but says less: count those apart
             channels = 4 if alpha else 3
             flat = bool(np.ptp(np.nan_to_num(ref["image"][..., :channels]), axis=(0, 1)).max() == 0)
-            return result("pass", FLAT if flat else "", max_diff=worst, bad_pixels=bad)
+            nan = bool(np.isnan(ref["image"][..., :channels]).any())
+            noted = NAN_BOTH if nan else FLAT if flat else ""
+            return result("pass", noted, max_diff=worst, bad_pixels=bad)
         thumbs = self._thumbnails(job, tool_image, ref["image"], alpha)
         if self._unstable(job, reference, tool_image, ref["image"], alpha):
             return result(
@@ -1106,6 +1146,7 @@ def summarise(outcomes: Iterable[Outcome]) -> dict[str, Any]:
         "counted": counted,
         "pass_rate": (counts["pass"] / counted) if counted else None,
         "pass_flat": sum(1 for o in outcomes if o.status == "pass" and o.cause == FLAT),
+        "pass_nan": sum(1 for o in outcomes if o.status == "pass" and o.cause == NAN_BOTH),
     }
 
 
@@ -1320,7 +1361,7 @@ def main(argv: Sequence[str] | None = None) -> int:
         print(
             f"{name:20}{rate:>7} ({s['pass']:>3}/{s['counted']:<3}) "
             + " ".join(f"{s[st]:>12}" for st in STATUSES)
-            + f"   ({s['pass_flat']} of the passes are one-colour pictures)"
+            + f"   ({s['pass_flat']} passes one-colour, {s['pass_nan']} with NaN in both)"
         )
     print("\ntool failures and mismatches by cause:")
     for group in report["tool_failures"]:

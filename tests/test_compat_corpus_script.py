@@ -112,6 +112,41 @@ def test_shadertoy_reference_gets_main_and_uniforms(collection: Path, runner: cc
     np.testing.assert_allclose(got["image"][..., 3], 1.0)
 
 
+def test_reference_feeds_texture_sizes_and_uniform_arrays(
+    tmp_path: Path, runner: cc.Runner
+) -> None:
+    """u_tex0Resolution from the image (whole numbers), Shadertoy's arrays, image upright."""
+    from PIL import Image
+
+    pixels = np.zeros((3, 5, 4), np.uint8)  # 5 wide, 3 high; top row red, the rest blue
+    pixels[..., 3] = 255
+    pixels[0, :, 0] = 255
+    pixels[1:, :, 2] = 255
+    Image.fromarray(pixels, "RGBA").save(tmp_path / "img.png")
+    viewer = (
+        "uniform sampler2D u_tex0; uniform vec2 u_tex0Resolution;\n"
+        "void main() { gl_FragColor = vec4(u_tex0Resolution / 100.0,"
+        # texel centres: the top row is up (flipped on load, as glslViewer does)
+        " texture2D(u_tex0, vec2(0.5, 2.5 / 3.0)).r, texture2D(u_tex0, vec2(0.5, 0.5 / 3.0)).b);"
+        " }\n"
+    )
+    toy = (
+        "void mainImage(out vec4 c, in vec2 p) {\n"
+        "    c = vec4(iChannelResolution[0].xy / 100.0, iChannelTime[1], 0.0);\n}\n"
+    )
+    got = []
+    for name, text in (("viewer.frag", viewer), ("toy.glsl", toy)):
+        (tmp_path / name).write_text(text)
+        job = cc.jobs_for("mine", tmp_path, [])
+        job = next(j for j in job if j.name == name)
+        job.inputs.images.append(tmp_path / "img.png")
+        reference, _ = cc.build_reference(job, job.text)
+        reference.uniforms = cc.convention_uniforms(cc.SIZE, {n: (5, 3) for n in reference.images})
+        got.append(runner.reference.call(cc.reference_render, reference, cc.SIZE, timeout=60))
+    np.testing.assert_allclose(got[0]["image"][10, 10], [0.05, 0.03, 1.0, 1.0], atol=1e-6)
+    np.testing.assert_allclose(got[1]["image"][10, 10, :3], [0.05, 0.03, cc.TIME], atol=1e-6)
+
+
 def test_classifier(collection: Path, runner: cc.Runner) -> None:
     got = outcomes(collection, runner)
     assert got["gradient.frag"].status == "pass", got["gradient.frag"]
