@@ -6,8 +6,9 @@ The convention (lecture slide 51) is *accessibility*::
 
 with v = 0 when the ray from x along w meets geometry within the feeler length R (slide
 53) and 1 otherwise: A = 1 is fully open, 0 fully occluded. With cosine-weighted
-directions the estimate is the fraction of rays that meet nothing within R. Rays start
-at ``x + n * eps`` (eps = 1e-4 of the scene scale) so they do not meet the surface itself.
+directions the estimate is the fraction of rays that meet nothing within R (measured from x). Rays
+start at ``x + n * eps`` (eps = 1e-4 of the scene scale: the world bounding box's
+diagonal) so they do not meet the surface itself.
 
 Directions are stratified per point (a Latin hypercube over the two hemisphere
 coordinates, so any ray count works) and seeded per fixed block of points: the result for
@@ -111,14 +112,17 @@ def _block_open(
     """Open rays per point (int64) for one block of points."""
     rng = np.random.default_rng([seed, block])
     dirs = hemisphere_directions(normals, rays, rng).reshape(-1, 3)
-    origins = np.repeat(points + normals * scene.epsilon, rays, axis=0)
+    lift = normals * scene.epsilon
+    origins = np.repeat(points + lift, rays, axis=0)
     tri = scene.first_triangle_hit(origins, dirs)
     open_ = tri < 0
     hit = ~open_
     if hit.any():
         t, _, _ = scene.solve(tri[hit], origins[hit], dirs[hit])
+        # R is measured from x itself, not from the lifted origin
+        offset = np.repeat(lift, rays, axis=0)[hit] + dirs[hit] * t[:, None]
         # NaN t (a degenerate triangle) counts as a hit: the caster saw one
-        open_[hit] = t > radius
+        open_[hit] = np.linalg.norm(offset, axis=1) > radius
     return open_.reshape(-1, rays).sum(axis=1)
 
 
