@@ -5,7 +5,9 @@
 //   it, at distance < 1e-4 R) cast nothing, as rays of the reference stop at R.
 // use: float ssaoMethod2Occluder(vec3 p, vec3 n, vec3 q, vec3 nq, float r, float R)
 //   p, n the receiver and its unit normal; q, nq the sample and its unit normal; one space
-// options: SHAPE 0 (default) disks, 1 spheres of radius r centred at q;
+// options: SHAPE 0 (default) disks, 1 spheres of radius r centred at q, 2 spheres of radius
+//     r inside the surface, touching it at q (centred at q - r nq: a flat neighbourhood
+//     then casts nothing on a receiver in its plane);
 //   CAP_AREA 0 (default) the disk's area scaled: pi r^2 cos(beta) / (pi d^2) (at most 1);
 //     1 the exact cosine-weighted area of the spherical cap the disk or sphere covers on the
 //     hemisphere, cut at the horizon (ssaoMethod2Cap);
@@ -27,7 +29,11 @@
 #endif
 float ssaoMethod2Occluder(vec3 p, vec3 n, vec3 q, vec3 nq, float r, float R)
 {
+#if SHAPE == 2
+    vec3 v = q - r * nq - p;
+#else
     vec3 v = q - p;
+#endif
     float d = length(v);
     if (d > R || d < 1e-4 * R) {
         return 0.0;
@@ -39,7 +45,7 @@ float ssaoMethod2Occluder(vec3 p, vec3 n, vec3 q, vec3 nq, float r, float R)
     area *= abs(dot(nq, w));  // both sides of a surface block a ray
 #endif
 #if CAP_AREA == 1
-#if SHAPE == 1
+#if SHAPE != 0
     float sinAlphaSq = min(area / (d * d), 1.0);  // a sphere's silhouette cone
 #else
     float sinAlphaSq = area / (area + d * d);  // a facing disk's cone (of equal area)
