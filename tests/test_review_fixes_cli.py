@@ -297,6 +297,29 @@ CASES = [
         r"-o t\.npy is the input given by --set T",
         {"t.npy": _npy_bytes()},
     ),
+    cli(
+        "output-is-the-texture-with-options",
+        ["render", "-f", "tex.frag", "--size", "8", "--set", "T=red.png:nearest", "-o", "red.png"],
+        r"-o red\.png is the input given by --set T",
+    ),
+    cli(
+        "output-is-a-texture-flag-image",
+        ["render", "-f", "tex.frag", "--size", "8", "--texture", "red.png", "-o", "red.png"],
+        r"-o red\.png is the input given by --texture",
+    ),
+    cli(
+        "output-is-a-face-of-a-cube-folder",
+        ["render", "-f", "cube.glsl", "--size", "8", "--channel0", "sky", "-o", "sky/px.png"],
+        r"-o sky/px\.png is the input given by --channel0",
+        {
+            "cube.glsl": "uniform samplerCube iChannel0;\n"
+            "void mainImage(out vec4 c, in vec2 p) { c = texture(iChannel0, vec3(1.0)); }\n",
+            **{
+                f"sky/{face}.png": _png((0, 0, 255))
+                for face in ("px", "nx", "py", "ny", "pz", "nz")
+            },
+        },
+    ),
     # -- F2: a sequence never replaces a frame the manifest does not claim ---------------
     Case(
         "sequence-over-users-frame",

@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import contextlib
 import re
 import sys
 from pathlib import Path
@@ -15,7 +16,7 @@ from shaderworks.cli.main import (
     texture_values,
     uniform_values,
 )
-from shaderworks.errors import InputError
+from shaderworks.errors import InputError, ShaderworksError
 from shaderworks.progress import progress_bar
 
 if TYPE_CHECKING:
@@ -231,10 +232,25 @@ def _glslviewer_runner(args: argparse.Namespace):  # noqa: ANN202
     return runner
 
 
+def _flag_of(name: str, args: argparse.Namespace) -> str:
+    """The option that gave uniform ``name``: ``--texture`` (u_tex<n>), ``--channel<n>``,
+    or ``--set NAME``."""
+    if name in parse_sets(args.sets):
+        return f"--set {name}"
+    if name in texture_values(args):
+        return "--texture"
+    if name in channel_values(args):
+        return f"--channel{name[len('iChannel') :]}"
+    return f"--set {name}"
+
+
 def _refuse_output_over_inputs(output: Path, args: argparse.Namespace) -> None:
     """Refuse an output that is one of the render's own inputs (a shader file, the mesh, a
-    texture given with --set, the project file): writing it would destroy that input."""
+    texture given with --set, --texture or --channel<n>, a face of a cube-map folder, the
+    project file): writing it would destroy that input."""
     import os
+
+    from shaderworks.uniform_values import split_sampler_value
 
     if not output.is_file():
         return  # nothing there to overwrite
@@ -249,16 +265,20 @@ def _refuse_output_over_inputs(output: Path, args: argparse.Namespace) -> None:
         )
         if value
     ]
-    inputs += [(f"--set {name}", value) for name, value in parse_sets(args.sets).items()]
-    inputs += [(f"--channel{name[8:]}", value) for name, value in channel_values(args).items()]
+    inputs += [(_flag_of(name, args), value) for name, value in uniform_values(args).items()]
     if args.project:
         project = Path(args.project)
         inputs.append(
             ("the project", str(project / "shaderworks.toml" if project.is_dir() else project))
         )
     for flag, value in inputs:
+        if flag.startswith(("--set", "--texture", "--channel")):
+            with contextlib.suppress(ShaderworksError):  # a bad option is said later
+                value = split_sampler_value(value)[0]  # "tex.png:nearest" reads tex.png
         try:  # samefile raises for a path that does not exist (GLSL text, a mesh name)
             same = os.path.samefile(value, output)
+            # a cube map's folder of faces: writing into it replaces (or adds) a face
+            same = same or (os.path.isdir(value) and os.path.samefile(value, output.parent))
         except (OSError, ValueError):  # GLSL text, a built-in mesh name, a number
             same = False
         if same:
@@ -765,4 +785,99 @@ def cmd_gallery(args: argparse.Namespace) -> int:
 
     index = write_gallery(check_output_path(args.output), examples=root, only=only)
     print(index)
+    return 0
+
+
+def _image_output(path: str, flag: str = "-o") -> Path:
+    """An output path that names one image (.exr, .npy, .png), checked before the work."""
+    from shaderworks.io.writers import IMAGE_SUFFIXES, check_output_path, output_kind
+
+    output = check_output_path(path, flag=flag)
+    if output_kind(output) != "image":
+        raise InputError(
+            f"{flag} {path}: not a single image",
+            hint="name an image file ending in " + ", ".join(IMAGE_SUFFIXES),
+        )
+    return output
+
+
+def cmd_ao_reference(args: argparse.Namespace) -> int:
+    import time
+
+    import numpy as np
+
+    from shaderworks.io.writers import write_image
+    from shaderworks.project.runner import ProjectRunner
+    from shaderworks.project.views import view_of
+    from shaderworks.reference import ambient_occlusion
+
+    output = _image_output(args.output)
+    runner = ProjectRunner.open(args.project, size=args.size)
+    passes = None
+    if args.passes is not None:
+        passes = [p.strip() for p in args.passes.split(",") if p.strip()]
+        if not passes:
+            raise InputError(
+                f"--passes {args.passes!r} names no pass", hint="e.g. --passes gbuffer"
+            )
+    view = view_of(runner, passes)
+    start = time.perf_counter()
+    result = ambient_occlusion(
+        view,
+        args.radius,
+        rays=args.rays,
+        seed=args.seed,
+        normals=args.normals,
+        workers=args.workers,
+    )
+    seconds = time.perf_counter() - start
+    covered = result.covered
+    image = np.zeros((*covered.shape, 4), np.float32)
+    image[covered, :3] = result.accessibility[covered, None]
+    image[..., 3] = covered
+    write_image(output, image)
+    count = int(covered.sum())
+    width, height = view.size
+    if count:
+        mean = float(result.accessibility[covered].mean())
+        worst = float(result.stderr[covered].max())
+        summary = f"mean A {mean:.4f}, largest standard error {worst:.4f}"
+    else:
+        summary = "no pixel sees a mesh"
+    print(
+        f"ao-reference {width}x{height}: {count} covered pixels x {args.rays} rays, "
+        f"R = {args.radius:g}: {summary} ({seconds:.1f} s); wrote {output}"
+    )
+    return 0
+
+
+def cmd_compare(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from shaderworks.io.writers import read_image, write_image
+    from shaderworks.reference import compare_images
+
+    output = None if args.output is None else _image_output(args.output)
+    a = read_image(args.a)
+    b = read_image(args.b)
+    mask = None
+    if args.mask is not None:
+        if args.mask == "alpha":
+            mask = (np.nan_to_num(a[..., 3]) > 0) & (np.nan_to_num(b[..., 3]) > 0)
+        else:
+            mask_image = read_image(args.mask)
+            if mask_image.shape[:2] != a.shape[:2]:
+                raise InputError(
+                    f"--mask {args.mask}: {mask_image.shape[1]}x{mask_image.shape[0]} is not "
+                    f"the images' {a.shape[1]}x{a.shape[0]}",
+                    hint="give a mask image of the same size, or --mask alpha",
+                )
+            mask = np.nan_to_num(mask_image[..., 0]) > 0.5
+    result = compare_images(a[..., :3], b[..., :3], mask=mask)
+    print(f"{args.a} vs {args.b}: {result.summary()}")
+    if output is not None:
+        diff = np.nan_to_num(result.diff, nan=0.0)
+        image = np.dstack([diff, diff, diff, np.ones_like(diff)]).astype(np.float32)
+        write_image(output, image)
+        print(f"wrote {output}")
     return 0
