@@ -528,3 +528,106 @@ def test_compare_images_reports_mae_rmse_psnr() -> None:
     assert c.count == 18 and c.max_abs == pytest.approx(0.1) and np.isnan(c.diff[0, 0])
     with pytest.raises(InputError, match="differ in size"):
         compare_images(np.zeros((4, 4)), np.zeros((4, 5)))
+
+
+# -- the CLI -----------------------------------------------------------------------------------
+
+
+def _cli(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
+    from shaderworks.cli.main import main
+
+    code = main(list(args))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+def test_cli_ao_reference_and_compare(
+    gbuffer_project: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    ref = tmp_path / "ref.npy"
+    code, out, err = _cli(
+        capsys,
+        "ao-reference",
+        str(gbuffer_project),
+        "--radius",
+        "0.4",
+        "--rays",
+        "8",
+        "--size",
+        "24x18",
+        "-o",
+        str(ref),
+    )
+    assert code == 0, err
+    assert "24x18" in out and "wrote" in out
+    image = np.load(ref)
+    runner = ProjectRunner.open(gbuffer_project, size=(24, 18))
+    expected = ambient_occlusion(view_of(runner), 0.4, rays=8)
+    assert image.shape == (18, 24, 4)
+    np.testing.assert_array_equal(image[..., 3] > 0, expected.covered)
+    np.testing.assert_allclose(
+        image[expected.covered, 0], expected.accessibility[expected.covered], atol=1e-7
+    )
+    # only the sphere pass: fewer covered pixels
+    only = tmp_path / "sphere.npy"
+    code, _, err = _cli(
+        capsys,
+        "ao-reference",
+        str(gbuffer_project),
+        "--radius",
+        "0.4",
+        "--rays",
+        "4",
+        "--size",
+        "24x18",
+        "--passes",
+        "sphere",
+        "-o",
+        str(only),
+    )
+    assert code == 0, err
+    assert 0 < (np.load(only)[..., 3] > 0).sum() < expected.covered.sum()
+
+    other = tmp_path / "other.npy"
+    changed = image.copy()
+    changed[expected.covered, :3] *= 0.5
+    np.save(other, changed)
+    diff = tmp_path / "diff.npy"
+    code, out, err = _cli(
+        capsys, "compare", str(ref), str(other), "--mask", "alpha", "-o", str(diff)
+    )
+    assert code == 0, err
+    c = compare_images(image[..., :3], changed[..., :3], mask=expected.covered)
+    assert f"MAE {c.mae:.6g}" in out and f"over {int(expected.covered.sum())} pixels" in out
+    np.testing.assert_allclose(np.load(diff)[..., 0], np.nan_to_num(c.diff), atol=1e-7)
+    code, out, _ = _cli(capsys, "compare", str(ref), str(ref))
+    assert code == 0 and "PSNR inf dB" in out
+
+
+@pytest.mark.parametrize(
+    ("args", "message"),
+    [
+        (["--radius", "0"], "--radius must be above 0"),
+        (["--radius", "-2"], "--radius must be above 0"),
+        (["--radius", "1", "--passes", "spehre"], "no pass 'spehre'"),
+        (["--radius", "1", "-o", "ref.gif"], "not a single image"),
+    ],
+)
+def test_cli_ao_reference_bad_input_exits_2(
+    gbuffer_project: Path, capsys: pytest.CaptureFixture[str], args: list[str], message: str
+) -> None:
+    code, _, err = _cli(capsys, "ao-reference", str(gbuffer_project), *args)
+    assert code == 2 and message in err and "Traceback" not in err
+
+
+def test_cli_compare_bad_input_exits_2(tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    a = tmp_path / "a.npy"
+    np.save(a, np.zeros((4, 4, 4), np.float32))
+    code, _, err = _cli(capsys, "compare", str(a), str(tmp_path / "missing.exr"))
+    assert code == 2 and "missing.exr" in err and "not found" in err
+    b = tmp_path / "b.npy"
+    np.save(b, np.zeros((4, 5, 4), np.float32))
+    code, _, err = _cli(capsys, "compare", str(a), str(b))
+    assert code == 2 and "differ in size" in err
+    code, _, err = _cli(capsys, "compare", str(a), str(a), "--mask", "alpha")
+    assert code == 2 and "no pixel to compare" in err

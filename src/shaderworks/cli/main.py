@@ -752,7 +752,77 @@ def build_parser() -> argparse.ArgumentParser:
         "demo", help="render the lecture's brick shader on a lit sphere, and the gallery"
     )
     demo.add_argument("-o", "--output", default="out", help="output folder (default out/)")
+    _add_reference_commands(sub)
     return parser
+
+
+def _add_reference_commands(sub: Any) -> None:  # Any: argparse's private subparsers action
+    """ao-reference and compare: the ray-traced truth and how close a picture is to it."""
+    ao_ref = sub.add_parser(
+        "ao-reference",
+        help="ray-traced ambient occlusion (accessibility) of a project's view",
+        description="Trace the meshes, model matrices and camera of a project's mesh-drawing "
+        "passes (frame 0) and write each pixel's accessibility A (1 open, 0 occluded: "
+        "cosine-weighted hemisphere rays, stratified and seeded, occluders counted within "
+        "--radius). The image holds A in RGB and coverage in alpha (0 where no mesh is seen); "
+        ".exr/.npy keep float32, .png 8 bits.",
+    )
+    ao_ref.add_argument("project", help="a project folder or shaderworks.toml")
+    ao_ref.add_argument(
+        "--radius",
+        required=True,
+        type=positive_float("--radius"),
+        metavar="R",
+        help="feeler length R in world units: occluders farther than R do not count",
+    )
+    ao_ref.add_argument(
+        "--rays", type=positive_int("--rays", 1 << 16), default=256, help="rays per pixel"
+    )
+    ao_ref.add_argument(
+        "--seed", type=bounded_int("--seed", 0, 2**63 - 1), default=0, help="random seed"
+    )
+    ao_ref.add_argument(
+        "--passes",
+        metavar="A,B",
+        help="the passes whose meshes are traced (default: every pass that draws a mesh into "
+        "the first such pass's target)",
+    )
+    ao_ref.add_argument(
+        "--size", type=parse_size, help="WxH: render the project at this size (as render --size)"
+    )
+    ao_ref.add_argument(
+        "--normals",
+        choices=("interpolated", "geometric"),
+        default="interpolated",
+        help="hemisphere axis: the vertex normals a G-buffer holds, or the triangles' own",
+    )
+    ao_ref.add_argument(
+        "--workers",
+        type=positive_int("--workers", 256),
+        help="processes to split into (default: all cores for big jobs); same result",
+    )
+    ao_ref.add_argument(
+        "-o", "--output", default="out/ao-reference.exr", help="output .exr, .npy or .png"
+    )
+
+    compare = sub.add_parser(
+        "compare",
+        help="MAE, RMSE and PSNR between two images; optionally a difference image",
+        description="Compare two images of one size (.exr, .npy, .png) over their RGB channels "
+        "and print MAE, RMSE, PSNR (peak 1.0) and the largest error. Pixels with NaN in either "
+        "are left out.",
+    )
+    compare.add_argument("a", help="first image")
+    compare.add_argument("b", help="second image")
+    compare.add_argument(
+        "--mask",
+        metavar="alpha|FILE",
+        help="compare only where both images' alpha is above 0 (alpha), or where FILE's red "
+        "channel is above 0.5",
+    )
+    compare.add_argument(
+        "-o", "--output", help="write |a - b| (mean over RGB) as an image; black where not compared"
+    )
 
 
 def main(argv: Sequence[str] | None = None) -> int:
