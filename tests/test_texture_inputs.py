@@ -20,6 +20,7 @@ import pytest
 from PIL import Image
 
 import shaderworks as sw
+from shaderworks.gallery import examples_root
 
 RNG = np.random.default_rng(11)
 
@@ -505,6 +506,20 @@ void main() {
     np.testing.assert_allclose(np.load("out.npy")[0, 0], [50.2, 31, 70, 20], atol=1e-5)
     # a name given by hand is still checked: a typo is an error, not a warning
     assert main([*argv, "--set", "u_tex9=a.png"]) == 2
+    # the shaders as compiled decide: a sampler declared under a -D define is read
+    (tmp_path / "d.frag").write_text(
+        "#version 330 core\n#ifdef USE_TEX\nuniform sampler2D u_tex0;\n#endif\n"
+        "out vec4 color;\nvoid main() {\n#ifdef USE_TEX\n"
+        "    color = texture(u_tex0, vec2(0.5));\n#else\n    color = vec4(1.0);\n#endif\n}\n"
+    )
+    defined = ["render", "-f", "d.frag", "-D", "USE_TEX", "--size", "1x1", "-o", "d.npy"]
+    assert main([*defined, "--texture", "a.png"]) == 0
+    np.testing.assert_allclose(np.load("d.npy")[0, 0], [0.2, 0.2, 0.2, 1.0], atol=1e-6)
+    # a project given an image its passes do not read: the same warning, not an error
+    capsys.readouterr()
+    project = ["render", str(examples_root() / "brick-1"), "--size", "8x8", "-o", "p.png"]
+    assert main([*project, "--texture", "a.png"]) == 0
+    assert "the shaders declare no sampler u_tex0" in capsys.readouterr().err
 
 
 # -- projects -------------------------------------------------------------------------------

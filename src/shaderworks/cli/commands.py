@@ -4,8 +4,10 @@ from __future__ import annotations
 
 import argparse
 import contextlib
+import dataclasses
 import re
 import sys
+from collections.abc import Collection
 from pathlib import Path
 from typing import TYPE_CHECKING, cast
 
@@ -78,7 +80,7 @@ def _draw_from_args(args: argparse.Namespace):  # noqa: ANN202
         shader=args.shader,
         mesh=args.mesh,
         size=args.size or DEFAULT_SIZE,
-        uniforms=_shader_values(args),
+        uniforms=uniform_values(args),
         defines=parse_defines(args.defines),
         include_dirs=args.include_dirs,
         primitive=args.primitive,
@@ -128,30 +130,18 @@ _DRAW_OPTIONS: dict[str, object] = {
 }
 
 
-def _shader_values(args: argparse.Namespace) -> dict[str, str]:
-    """:func:`uniform_values`, less the ``--texture`` images for ``u_tex<n>`` samplers the
-    shaders do not declare: glslViewer gives a shader every image on its command line and
-    ignores the ones it does not read (The Book of Shaders passes two to shaders reading
-    one), so an extra image is a warning here, not an error."""
+def _leave_out_unread_images(
+    args: argparse.Namespace, declared: Collection[str], values: dict[str, object]
+) -> None:
+    """Drop the ``--texture`` images for ``u_tex<n>`` samplers no shader declares (as
+    compiled: with -D, stage sections and glslViewer's buffer variants): glslViewer gives a
+    shader every image on its command line and ignores the ones it does not read (The Book of
+    Shaders gives some shaders two), so an extra image is a warning, not an error."""
     import warnings
 
-    from shaderworks.glsl.declarations import declared_uniforms
-    from shaderworks.glsl.source import check_include_dirs, load_source, preprocess
-
-    values = uniform_values(args)
-    images = texture_values(args)
-    if not images:
-        return values
-    declared: set[str] = set()
-    for stage in ("vertex", "geometry", "fragment", "shader"):
-        given = getattr(args, stage, None)
-        if given:
-            source = load_source(given, label=f"{stage} shader")
-            text = preprocess(source, include_dirs=check_include_dirs(args.include_dirs)).text
-            declared.update(declared_uniforms(text))
     set_by_hand = parse_sets(args.sets)
-    for name, file in images.items():
-        if name not in declared and name not in set_by_hand:
+    for name, file in texture_values(args).items():
+        if name not in declared and name not in set_by_hand and name in values:
             warnings.warn(
                 f"--texture {file}: the shaders declare no sampler {name}, so the image is not "
                 "used (as glslViewer ignores it)",
@@ -159,7 +149,6 @@ def _shader_values(args: argparse.Namespace) -> dict[str, str]:
                 stacklevel=2,
             )
             del values[name]
-    return values
 
 
 def _refuse_draw_options_with_project(args: argparse.Namespace, command: str = "render") -> None:
@@ -218,7 +207,7 @@ def _glslviewer_runner(args: argparse.Namespace):  # noqa: ANN202
         vertex=args.vertex,
         mesh=args.mesh,
         size=args.size or DEFAULT_SIZE,
-        uniforms=_shader_values(args),
+        uniforms=uniform_values(args),
         defines=defines,
         camera=args.camera,
         fps=fps,
@@ -327,13 +316,21 @@ def cmd_render(args: argparse.Namespace) -> int:
             camera_place="--camera",
         )
         frames = args.frames or (runner.frames if kind != "image" else 1)
+        _leave_out_unread_images(args, runner.declared_uniforms(), runner.extra_uniforms)
         return _write_runner(runner, output, frames, args.fps or runner.fps)
 
     glslviewer = _glslviewer_runner(args)
     if glslviewer is not None:  # glslViewer's BUFFER_n / POSTPROCESSING passes: a project
+        _leave_out_unread_images(args, glslviewer.declared_uniforms(), glslviewer.extra_uniforms)
         return _write_runner(glslviewer, output, args.frames or 1, args.fps or 30.0)
 
     spec = _draw_from_args(args)
+    if texture_values(args):
+        from shaderworks.gl.program import build_program
+
+        values = dict(spec.uniforms)
+        _leave_out_unread_images(args, build_program(spec.request).declared, values)
+        spec = dataclasses.replace(spec, uniforms=values)
     renderer = api.Renderer(spec, color_format="rgba8" if eight_bit else "rgba32f")
 
     def draw(

@@ -294,12 +294,17 @@ class ProjectRunner:
         self.check_uniform_names(self.extra_uniforms, place=self.uniforms_place)
         return [p.name for p in self.project.passes]
 
-    def check_uniform_names(self, values: Mapping[str, object], *, place: str) -> None:
-        """Refuse a value for a uniform no pass declares (``place`` names where it came from),
-        as ``render --set`` does; compiles the passes not compiled yet."""
+    def declared_uniforms(self) -> set[str]:
+        """The uniforms some pass declares; compiles the passes not compiled yet."""
         declared: set[str] = set()
         for render_pass in self.project.passes:
             declared |= set(self.program(render_pass).declared)
+        return declared
+
+    def check_uniform_names(self, values: Mapping[str, object], *, place: str) -> None:
+        """Refuse a value for a uniform no pass declares (``place`` names where it came from),
+        as ``render --set`` does; compiles the passes not compiled yet."""
+        declared = self.declared_uniforms()
         cube_project = any(t.cube for t in self.project.targets.values())
         for name in values:
             if cube_project and name in CUBE_SETTINGS:
