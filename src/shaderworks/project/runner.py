@@ -171,6 +171,7 @@ class ProjectRunner:
         self.animation_frames: int | None = None
         self.captures: dict[str, Capture] = {}
         self._programs: dict[str, CompiledProgram] = {}
+        self._compiled_all = False  # compile_all ran: every pass compiled, uniform names checked
         self._meshes: dict[str, Mesh] = {}
         self._targets: dict[str, RenderTarget] = {}
         self._feedback: dict[str, FeedbackTarget] = {}
@@ -292,6 +293,7 @@ class ProjectRunner:
             self.program(render_pass)
         self.check_uniform_names(self.project.uniforms, place=f"{self.project.file}: [uniforms]")
         self.check_uniform_names(self.extra_uniforms, place=self.uniforms_place)
+        self._compiled_all = True
         return [p.name for p in self.project.passes]
 
     def declared_uniforms(self) -> set[str]:
@@ -605,7 +607,7 @@ class ProjectRunner:
         With feedback targets frame n reads frame n-1, so frames run in order: asking for
         a later frame first runs the ones skipped, an earlier one starts again from 0.
         """
-        if not self._programs:
+        if not self._compiled_all:
             self.compile_all()
         feedback = [n for n, t in self.project.targets.items() if t.feedback]
         if not feedback:
