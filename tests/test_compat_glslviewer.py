@@ -132,6 +132,13 @@ def test_two_buffers_and_the_main_pass(tmp_path: Path, gl) -> None:
     # glslviewer=False renders the file once as written: its main pass with empty buffers
     plain = np.asarray(sw.render(fragment=str(shader), size=(W, H), glslviewer=False))
     np.testing.assert_array_equal(plain[..., :3], 0.0)
+    # both buffers declared on one line bind the same
+    one_line = TWO_BUFFERS.replace(
+        "uniform sampler2D u_buffer0;\nuniform sampler2D u_buffer1;",
+        "uniform highp sampler2D u_buffer0, u_buffer1;",
+    )
+    assert one_line != TWO_BUFFERS
+    np.testing.assert_array_equal(np.asarray(sw.render(fragment=one_line, size=(W, H))), got)
 
 
 def test_double_buffer_feeds_back_over_frames(gl) -> None:

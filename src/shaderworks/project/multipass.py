@@ -39,6 +39,7 @@ from types import MappingProxyType
 
 from shaderworks.errors import GLSLError, InputError, check_whole
 from shaderworks.gl.targets import check_size
+from shaderworks.glsl.declarations import declared_uniforms
 from shaderworks.glsl.preprocessor import analyze, condition_names
 from shaderworks.glsl.source import ShaderSource, check_include_dirs, load_source
 from shaderworks.image import Image
@@ -55,7 +56,6 @@ from shaderworks.scene.camera import Camera
 from shaderworks.scene.mesh import Mesh
 
 _NAME = re.compile(r"(DOUBLE_)?BUFFER_(\d+)")
-_SAMPLER = re.compile(r"\buniform\s+(?:(?:lowp|mediump|highp)\s+)?sampler2D\s+(\w+)\s*[;\[]")
 _MENTIONS = re.compile(r"BUFFER_\d|POSTPROCESSING|BACKGROUND")
 MAX_BUFFERS = 16
 """Most buffers (and double buffers) a shader may use: far more than glslViewer's examples."""
@@ -133,7 +133,7 @@ def scan(text: str, defines: Mapping[str, object] | None = None) -> Multipass:
 def declared_samplers(text: str, defines: Mapping[str, object]) -> set[str]:
     """The ``sampler2D`` uniforms declared in the active code of ``text`` with ``defines``."""
     code = analyze(text, defines=defines).active_code()
-    return set(_SAMPLER.findall(code))
+    return {d.name for d in declared_uniforms(code).values() if d.glsl_type == "sampler2D"}
 
 
 def _shader(value: str | os.PathLike[str] | ShaderSource, label: str) -> ShaderSource:
