@@ -83,6 +83,11 @@ VARIANTS: tuple[Variant, ...] = (
         "footprint + perpendicular + exact cap + back faces",
         {"RADIUS_MODE": 1, "ORIENT": 1, "CAP_AREA": 1, "HIDDEN": 1},
     ),
+    Variant(
+        "combined (thickness)",
+        "the same with the thickness heuristic: one G-buffer",
+        {"RADIUS_MODE": 1, "ORIENT": 1, "CAP_AREA": 1, "HIDDEN": 2},
+    ),
 )
 BY_NAME = {v.name: v for v in VARIANTS}
 

@@ -85,11 +85,11 @@ void main()
         if (any(lessThan(at, ivec2(0))) || any(greaterThanEqual(at, size)) || at == pixel) {
             continue;
         }
-        vec4 sample = texelFetch(gPosition, at, 0);
-        if (sample.w == 0.0) {
+        vec4 sampled = texelFetch(gPosition, at, 0);
+        if (sampled.w == 0.0) {
             continue;
         }
-        vec3 q = sample.xyz;
+        vec3 q = sampled.xyz;
         vec3 nq = normalize(texelFetch(gNormal, at, 0).xyz);
         float r = ssaoMethod2Radius(p, q, nq, Radius, float(SAMPLES), diskRadius, diskScale);
         accumulate(total, ssaoMethod2Occluder(p, n, q, nq, r, Radius));
