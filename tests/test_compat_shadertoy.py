@@ -267,3 +267,22 @@ def test_an_old_shader_with_iglobaltime_and_texture2d_runs(tmp_path: Path) -> No
     np.testing.assert_allclose(image[0, :, 0], x, atol=1e-6)
     np.testing.assert_allclose(image[..., 1], 0.75, atol=1e-6)
     np.testing.assert_allclose(image[..., 2], 0.25, atol=1e-6)
+
+
+def test_idate_runs_with_the_time_not_the_wall_clock() -> None:
+    """Frames of one animation share a start date; iDate.w advances by the frames' time."""
+    shader = (
+        "void mainImage(out vec4 c, in vec2 p) {\n"
+        "    c = vec4(iDate.w, iDate.y, iDate.x, 1.0);\n"
+        "}\n"
+    )
+    glslviewer = (
+        "uniform vec4 u_date;\nvoid main() { gl_FragColor = vec4(u_date.w, u_date.y, 0.0, 1.0); }\n"
+    )
+    first = sw.render(fragment=shader, size=(1, 1), time=0.0)[0, 0]
+    later = sw.render(fragment=shader, size=(1, 1), time=2.5)[0, 0]
+    assert later[0] - first[0] == pytest.approx(2.5, abs=0.02)  # float32 seconds of the day
+    assert later[1:3].tolist() == first[1:3].tolist()
+    viewer = sw.render(fragment=glslviewer, size=(1, 1), time=2.5)[0, 0]
+    assert viewer[0] == pytest.approx(later[0], abs=0.02)
+    assert viewer[1] == later[1] + 1.0  # glslViewer counts months from 1, Shadertoy from 0

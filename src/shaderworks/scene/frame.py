@@ -36,12 +36,23 @@ class FrameState:
     mouse: tuple[float, float] = (0.0, 0.0)
     lights: list[Light] = field(default_factory=list)
     # (year, month, day, seconds since midnight), local time: Shadertoy's iDate and
-    # glslViewer's u_date. Taken when the state is made; set it for reproducible renders.
-    date: tuple[float, float, float, float] = field(default_factory=lambda: local_date())
+    # glslViewer's u_date at time 0: the clock when this process first rendered, so every
+    # frame of an animation counts from one start (the shader sees start + time).
+    date: tuple[float, float, float, float] = field(default_factory=lambda: start_date())
 
     @property
     def aspect(self) -> float:
         return self.size[0] / self.size[1]
+
+
+_START: list[tuple[float, float, float, float]] = []
+
+
+def start_date() -> tuple[float, float, float, float]:
+    """:func:`local_date` when first asked in this process, the same ever after."""
+    if not _START:
+        _START.append(local_date())
+    return _START[0]
 
 
 def local_date(seconds: float | None = None) -> tuple[float, float, float, float]:
@@ -180,8 +191,14 @@ def _frame_rate(fm: FrameMatrices) -> float:
     return 1.0 / delta if delta > 0.0 else 0.0
 
 
-def _shadertoy_date(fm: FrameMatrices) -> tuple[float, float, float, float]:
+def _date(fm: FrameMatrices) -> tuple[float, float, float, float]:
+    """The start date with the frame's time added: a clock that runs with --time/--fps."""
     year, month, day, seconds = fm.state.date
+    return (year, month, day, seconds + float(fm.state.time))
+
+
+def _shadertoy_date(fm: FrameMatrices) -> tuple[float, float, float, float]:
+    year, month, day, seconds = _date(fm)
     return (year, month - 1.0, day, seconds)  # Shadertoy counts months from 0 (JavaScript)
 
 
@@ -259,7 +276,7 @@ BUILTIN_UNIFORMS: dict[str, tuple[str, Provider]] = {
     "u_modelViewProjectionMatrix": ("mat4", _MVP),
     "u_normalMatrix": ("mat3", _normal_mv),
     "u_cameraPosition": ("vec3", _eye),
-    "u_date": ("vec4", lambda fm: fm.state.date),
+    "u_date": ("vec4", _date),
     # LearnOpenGL and engines (u_normalMatrix stays glslViewer's: view space)
     **{k: v for k, v in _spellings(_ENGINE_NAMES).items() if k != "u_normalMatrix"},
     # opengl-tutorial.org
@@ -345,7 +362,9 @@ _PROVIDER_MEANINGS: dict[Provider, str] = {
     _resolution: "the render size in pixels (--size)",
     _time: "the time in seconds (--time; advances per frame)",
     _frame_rate: "frames per second (--fps)",
-    _shadertoy_date: "the local date: year, month 0-11, day, seconds since midnight",
+    _shadertoy_date: "the local date: year, month 0-11, day, seconds since midnight (plus the "
+    "time)",
+    _date: "the local date: year, month 1-12, day, seconds since midnight (plus the time)",
 }
 _NAME_MEANINGS = {
     "TimeDelta": "seconds between frames (1 / --fps)",
@@ -354,7 +373,6 @@ _NAME_MEANINGS = {
     "iResolution": "the render size in pixels, and 1 (pixel aspect)",
     "iMouse": "Shadertoy's mouse: position and click (zeros headless)",
     "iSampleRate": "the audio sample rate, 44100",
-    "u_date": "the local date: year, month 1-12, day, seconds since midnight",
     "ProjectionMatrix": "the projection matrix, times the camera when CameraMatrix is unused",
     "WorldToModelMatrix": "the inverse of the model matrix",
     "CameraToWorldMatrix": "the inverse of the camera's view matrix",
