@@ -320,6 +320,22 @@ CASES = [
             },
         },
     ),
+    cli(
+        "texture-flag-names-itself",
+        ["render", "-f", "u0.frag", "--size", "8", "--texture", "nothere.png", "-o", "x.png"],
+        r"--texture: image file for u_tex0 not found: 'nothere\.png'",
+        {
+            "u0.frag": TEX.replace("uniform sampler2D T;", "uniform sampler2D u_tex0;").replace(
+                "texture(T,", "texture(u_tex0,"
+            )
+        },
+    ),
+    cli(
+        "channel-flag-names-itself",
+        ["render", "-f", "ch.glsl", "--size", "8", "--channel0", "red.png:bogus", "-o", "x.png"],
+        r"--channel0: unknown sampler option 'bogus'",
+        {"ch.glsl": "void mainImage(out vec4 c, in vec2 p) { c = texture(iChannel0, p); }\n"},
+    ),
     # -- F2: a sequence never replaces a frame the manifest does not claim ---------------
     Case(
         "sequence-over-users-frame",

@@ -74,6 +74,8 @@ class DrawSpec:
     fps: float = 30.0
     mouse: tuple[float, float] = (0.0, 0.0)
     place: str = "uniforms"
+    # where each uniform's value came from, when not `place` (the CLI's --texture, --channel0)
+    places: Mapping[str, str] = field(default_factory=dict)
 
     def frame_state(self, *, time: float | None = None, frame: int | None = None) -> FrameState:
         camera = self.camera or Camera.framing(self.mesh, aspect=self.size[0] / self.size[1])
@@ -344,7 +346,10 @@ def _choice(value: object, name: str, accepted: Sequence[str]) -> str:
 
 
 def _sampler_textures(
-    compiled: CompiledProgram, uniforms: Mapping[str, object], place: str = "uniforms"
+    compiled: CompiledProgram,
+    uniforms: Mapping[str, object],
+    place: str = "uniforms",
+    places: Mapping[str, str] | None = None,
 ) -> dict:
     """Sampler uniforms given a file path become textures loaded from that file; a NumPy
     array becomes a float texture of its values (sampler2D: (H, W[, C]), row 0 the top;
@@ -352,8 +357,10 @@ def _sampler_textures(
     from shaderworks.uniform_values import coerce_uniform
 
     textures = {}
+    default_place = place
     for name, value in uniforms.items():
         info = compiled.uniforms.get(name)
+        place = (places or {}).get(name, default_place)
         if info is not None and is_sampler(info.glsl_type):
             if isinstance(value, np.ndarray):
                 textures[name] = _array_texture(name, value, info.glsl_type, place)
@@ -398,7 +405,7 @@ class Renderer:
         GIF, MP4) it gives the same pixels and reads back several times faster."""
         self.spec = spec
         self.compiled = build_program(spec.request)
-        self.textures = _sampler_textures(self.compiled, spec.uniforms, spec.place)
+        self.textures = _sampler_textures(self.compiled, spec.uniforms, spec.place, spec.places)
         self.target = lease_target(spec.size, (("color", color_format),), True, "screen")
         self._lease = weakref.finalize(self, return_target, self.target)
         self._samples: int | None = None  # fragments that passed in the last frame
@@ -460,6 +467,7 @@ class Renderer:
             uniforms=spec.uniforms,
             textures=self.textures,
             place=spec.place,
+            places=spec.places,
             count_samples=True,
         )
         if not self._unfed_said:

@@ -95,6 +95,11 @@ def _draw_from_args(args: argparse.Namespace):  # noqa: ANN202
         max_vertices=args.max_vertices,
     )
     spec.place = "--set"
+    spec.places = {
+        name: flag
+        for name in uniform_values(args)
+        if not (flag := _flag_of(name, args)).startswith("--set")
+    }
     spec.fps = getattr(args, "fps", None) or spec.fps  # iTimeDelta/TimeDelta: one frame at --fps
     return spec
 
