@@ -286,3 +286,11 @@ def test_idate_runs_with_the_time_not_the_wall_clock() -> None:
     viewer = sw.render(fragment=glslviewer, size=(1, 1), time=2.5)[0, 0]
     assert viewer[0] == pytest.approx(later[0], abs=0.02)
     assert viewer[1] == later[1] + 1.0  # glslViewer counts months from 1, Shadertoy from 0
+
+
+def test_a_brace_left_open_is_blamed_on_the_users_file(tmp_path: Path) -> None:
+    shader = tmp_path / "open.glsl"
+    shader.write_text("void mainImage(out vec4 c, in vec2 p) {\n    c = vec4(1.0);\n")
+    with pytest.raises(GLSLError) as info:
+        sw.check(fragment=shader)
+    assert f"is left open before the end of {shader}" in (info.value.hint or "")

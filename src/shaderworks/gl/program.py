@@ -612,11 +612,13 @@ def _compile_error(message: str, stages: Mapping[Stage, StageSource]) -> ShaderC
     reports: list[str] = []
     all_diags: list[Diagnostic] = []
     first_stage = "program"
+    appended: str | None = None  # a user file an error falls after (in code we appended)
     for stage, log in _split_moderngl_error(message):
         diags = parse_log(log)
         if stage is not None and stage in stages:
             compiled = stages[stage]  # type: ignore[index]
             map_reported(diags, compiled.text, compiled.origin)
+            appended = appended or _error_after_user_code(diags, compiled)
         label = stage or ("link" if linking else "program")
         if first_stage == "program":
             first_stage = label
@@ -624,10 +626,24 @@ def _compile_error(message: str, stages: Mapping[Stage, StageSource]) -> ShaderC
         all_diags += diags
     head = "shader program failed to link" if linking else "shader failed to compile"
     report = head + "\n" + "\n".join(r for r in reports if r)
-    return ShaderCompileError(first_stage, all_diags, report, hint=_compile_hint(all_diags))
+    hint = _compile_hint(all_diags, appended)
+    return ShaderCompileError(first_stage, all_diags, report, hint=hint)
 
 
-def _compile_hint(diagnostics: list[Diagnostic]) -> str | None:
+def _error_after_user_code(diagnostics: list[Diagnostic], stage: StageSource) -> str | None:
+    """The user's file when an error lies in lines appended after all of its code (the
+    ``main`` a Shadertoy shader gets): the user left something open."""
+    for d in diagnostics:
+        if d.file_line is not None or d.line is None:
+            continue
+        after = stage.line_map[d.line - 1 :]
+        last = next((o for o in reversed(stage.line_map[: d.line - 1]) if o), None)
+        if after and last is not None and not any(after):
+            return last[0]
+    return None
+
+
+def _compile_hint(diagnostics: list[Diagnostic], appended: str | None) -> str | None:
     """What to do about errors in the code shaderworks added (they have no user line)."""
     for d in diagnostics:
         if d.file_line is None and "mainImage" in d.message:
@@ -636,6 +652,11 @@ def _compile_hint(diagnostics: list[Diagnostic]) -> str | None:
                 "a Shadertoy shader defines void mainImage(out vec4 fragColor, in vec2 "
                 "fragCoord); shaderworks calls it with those types"
             )
+    if appended is not None:
+        return (
+            f"the error is in the code shaderworks adds after {appended} (its main): most "
+            f"likely a {{ or ( is left open before the end of {appended}"
+        )
     return None
 
 
