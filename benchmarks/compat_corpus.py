@@ -9,7 +9,9 @@ differ), every shader file (``.frag .fs .glsl .vert .vs``) is
    --time 1 -o out.npy``, run in-process through the CLI's own ``main``, with ``--set
    u_tex0=IMAGE`` (``iChannel0`` for Shadertoy) for the images the collection itself gives
    the shader (glslViewer ``Makefile`` lines, Book of Shaders ``data-textures`` pages), and
-   ``--vertex X.vert --mesh quad`` for a vertex shader of the same name;
+   ``--vertex X.vert --mesh quad`` for a vertex shader of the same name; a PNG/JPEG missing
+   from the fetched copy, or a ``u_texN``/``iChannelN`` sampler2D nobody feeds, gets a
+   generated stand-in image, the same for both renders (``--no-stand-ins``: none);
 3. rendered again by an independent reference written here in plain moderngl: a fullscreen
    quad, the convention's uniforms set by hand (Shadertoy's ``iResolution``/``iTime``... and
    a ``main`` of its own, as GLSL ES 3.00; glslViewer's ``u_resolution``/``u_time``/
@@ -29,8 +31,8 @@ differ), every shader file (``.frag .fs .glsl .vert .vs``) is
        the reference renders and the tool does not (an error, a crash, a hang);
    ``own_fault``
        the shader's own fault: the reference fails the same way, or the file needs inputs
-       that do not exist (a texture or channel nobody gives it, an include or image missing
-       from the collection), is not a shader (no ``main``/``mainImage``), is a vertex
+       that do not exist (a named texture nobody gives it, an include or a non-PNG/JPEG image
+       missing from the collection), is not a shader (no ``main``/``mainImage``), is a vertex
        shader alone, or draws differently each time;
    ``skipped``
        what the reference cannot draw (3D models, glslViewer's post-processing, double
