@@ -17,8 +17,9 @@ differ), every shader file (``.frag .fs .glsl .vert .vs``) is
    a ``main`` of its own, as GLSL ES 3.00; glslViewer's ``u_resolution``/``u_time``/
    ``u_tex0``/``u_tex0Resolution``... and its billboard varyings ``v_texcoord``/
    ``v_position``), the shader's own ``#version`` for both stages, images flipped on load and
-   sampled linear/repeat as glslViewer does, ``BUFFER_N`` passes into float buffers in order
-   (a later buffer reads zeros), includes inlined by a resolver of its own;
+   sampled linear/repeat as glslViewer does (Shadertoy channels with mipmaps, its default),
+   ``BUFFER_N`` passes into float buffers in order (a later buffer reads zeros), includes
+   inlined by a resolver of its own;
 4. classified:
 
    ``pass``
