@@ -8,9 +8,9 @@ entry's Fresnel reflectance (``image.info``). The reference is
 ``shaderworks.reference.refraction`` of the same view (``project.views.view_of``): Snell at
 every interface of the same mesh, exact Fresnel, total internal reflection.
 
-For a sphere (where one back-face depth map describes the exit surface exactly), a torus
-and a non-convex vase (depth complexity 4 and more: slide 66's "if the object is highly
-non-convex, the approximation method can fail") it prints, for 1..10 iterations, the mean
+For a sphere (where one back-face depth map describes the exit surface exactly), a torus,
+and two non-convex meshes, a trefoil knot and a thin-walled vase (slide 66: "if the object
+is highly non-convex, the approximation method can fail") it prints, for 1..10 iterations, the mean
 and 95th percentile of the angle between the GL exit direction and the exact one (over
 pixels both see and where the exact ray leaves the object), the share of pixels whose
 total internal reflection disagrees, and the image error (mean absolute error of the final
@@ -18,9 +18,11 @@ colour against the reference's colour with the same Fresnel-weighted reflection 
 It writes under ``out/refraction_quality/``: ``table.md``, ``angle_vs_iterations.png`` and
 ``where_it_fails.png`` (per case: GL image, reference image, angle error map).
 ``--bounces`` also measures ``examples/refraction-bounces`` (0, 1 and 4 internal
-reflections, slide 67) against the reference with the same k.
+reflections, slide 67) against the reference with the same k (rays stopped at their first
+exit: the three cubes stand side by side, and a ray leaving one may pass through another,
+which each cube's own search does not model).
 
-Run: ``.venv/bin/python benchmarks/refraction_quality.py [--cases sphere,torus,vase]``
+Run: ``.venv/bin/python benchmarks/refraction_quality.py [--cases sphere,torus,knot,vase]``
 ``[--iterations 1-10] [--size 320x240] [--ior 1.5] [--bounces] [--quick]``
 """
 
@@ -68,21 +70,28 @@ CASES: dict[str, Case] = {
         Case(
             "torus",
             "torus",
-            Model(rotate=(50.0, 0.0, 0.0)),
+            Model(rotate=(30.0, 0.0, 0.0)),
             2.8,
-            "non-convex: rays leave the tube and enter it again",
+            "non-convex, but seen so that most rays meet two interfaces",
+        ),
+        Case(
+            "knot",
+            "knot",
+            Model(rotate=(20.0, 0.0, 0.0)),
+            2.0,
+            "non-convex: rays leave the tube and enter it again (slide 66's failure)",
         ),
         Case(
             "vase",
             "vase",
             Model(rotate=(12.0, 0.0, 0.0)),
             2.2,
-            "highly non-convex (a thin wall around air): slide 66's failure",
+            "highly non-convex: a thin wall around air, depth complexity 4",
         ),
         Case("cube", "cube", Model(rotate=(28.0, 38.0, 0.0), scale=(0.8,) * 3), 2.8, "TIR"),
     )
 }
-DEFAULT_CASES = ("sphere", "torus", "vase")
+DEFAULT_CASES = ("sphere", "torus", "knot", "vase")
 
 
 def case_named(name: str) -> Case:
@@ -194,10 +203,13 @@ def environment_faces(runner: ProjectRunner) -> np.ndarray:
     return np.stack([load_texture_image(face) for face in spec.faces])
 
 
-def reference_of(runner: ProjectRunner, *, ior: float, bounces: int = 0) -> Any:
+def reference_of(
+    runner: ProjectRunner, *, ior: float, bounces: int = 0, follow: bool = True
+) -> Any:
     """The reference refraction of the runner's view, with the environment lookup: its
     ``combined`` colour mixes the entry's Fresnel reflection in as the glass pass does.
-    Rays that leave and meet the object again enter it again (``follow``, as light does)."""
+    With ``follow`` rays that leave and meet an object again enter it again, as light does;
+    False stops them at their first exit."""
     from shaderworks.reference import refraction
 
     return refraction(
@@ -205,6 +217,7 @@ def reference_of(runner: ProjectRunner, *, ior: float, bounces: int = 0) -> Any:
         ior=check_ior(ior),
         bounces=bounces,
         environment=environment_faces(runner),
+        follow=follow,
     )
 
 
@@ -385,7 +398,9 @@ def _bounce_rows(size: tuple[int, int] | None, ior: float) -> list[str]:
     lines.append("|---|---|---|---|---|---|---|")
     for index, render_pass in enumerate(glass):
         k = int(render_pass.defines.get("REFRACTION_BOUNCES", 0))
-        ref = reference_of(runner, ior=ior, bounces=k)
+        # stop at the first exit: a ray leaving one cube may go through a neighbour, which
+        # the cube's own screen-space search does not model
+        ref = reference_of(runner, ior=ior, bounces=k, follow=False)
         exact = np.asarray(ref.exit_direction, np.float64)
         mine = np.asarray(which == index, bool) & gl.covered & np.asarray(ref.hit, bool)
         out = np.asarray(np.isfinite(exact).all(axis=-1), bool)

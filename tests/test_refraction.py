@@ -136,7 +136,7 @@ def test_internal_reflections_follow_the_reference(gl) -> None:
     which = np.asarray(primary_hits(view_of(runner)).object)
     stuck = []
     for index, k in enumerate((0, 1, 4)):
-        ref = rq.reference_of(runner, ior=IOR, bounces=k)
+        ref = rq.reference_of(runner, ior=IOR, bounces=k, follow=False)
         mine = (which == index) & gl_result.covered
         exact_stuck = ~np.isfinite(np.asarray(ref.exit_direction)).all(-1)
         gl_stuck = ~gl_result.leaves
