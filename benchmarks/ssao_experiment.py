@@ -209,6 +209,16 @@ def parse_size(text: str) -> tuple[int, int]:
     return w, h
 
 
+def parse_samples(text: str) -> list[int]:
+    try:
+        counts = [int(v) for v in text.split(",")]
+    except ValueError:
+        raise InputError(f"--samples: expected whole numbers, got {text!r}", hint="8,16") from None
+    if min(counts) < 1:
+        raise InputError(f"--samples: each count must be at least 1, got {text!r}")
+    return counts
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     parser.add_argument("--scenes", default=",".join(ao_common.SCENES))
@@ -226,7 +236,7 @@ def main(argv: list[str] | None = None) -> int:
         scenes = ["knot"] if args.quick else args.scenes.split(",")
         for name in scenes:
             ao_common.scene_folder(name)
-        samples = [16] if args.quick else [int(s) for s in args.samples.split(",")]
+        samples = [16] if args.quick else parse_samples(args.samples)
         size = (160, 90) if args.quick else parse_size(args.size)
         variants = []
         for name in args.variants.split(","):
