@@ -199,3 +199,27 @@ def test_the_unfed_warning_names_samplers_and_skips_what_is_fed(files: Path) -> 
             "void main() { c = vec4(k); }\n",
             size=(2, 2),
         )
+
+
+def test_doctor_checks_values_as_render_does(
+    files: Path, capsys: pytest.CaptureFixture[str]
+) -> None:
+    toy = str(files / "toy.glsl")
+    assert main(["doctor", "--shader", toy, "--set", "iChannel0=missing.png"]) == 2
+    assert "image file for iChannel0 not found" in capsys.readouterr().err
+    assert main(["doctor", "--shader", toy, "--set", "nope=1"]) == 2
+    assert "no uniform named 'nope'" in capsys.readouterr().err
+    assert main(["doctor", "--shader", toy, "--channel0", str(files / "chan.png")]) == 0
+    out = ANSI.sub("", capsys.readouterr().out)
+    assert re.search(r"iChannel0\s+texture\s+--channel0 .*chan\.png", out)
+
+
+def test_doctor_knows_glslviewers_buffers(tmp_path: Path) -> None:
+    shader = tmp_path / "buffers.frag"
+    shader.write_text(
+        "uniform sampler2D u_buffer0;\nuniform vec2 u_resolution;\nvoid main() {\n"
+        "#ifdef BUFFER_0\n    gl_FragColor = vec4(1.0);\n#else\n"
+        "    gl_FragColor = texture2D(u_buffer0, gl_FragCoord.xy / u_resolution);\n#endif\n}\n"
+    )
+    rows = _rows(sw.explain_shader(fragment=shader))
+    assert rows["u_buffer0"][0] == "texture" and "BUFFER_0 pass" in rows["u_buffer0"][1]

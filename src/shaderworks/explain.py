@@ -15,8 +15,9 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Literal
 
-from shaderworks.api import DRAW_OPTIONS, DrawOptions, ShaderArg, make_draw
+from shaderworks.api import DRAW_OPTIONS, DrawOptions, ShaderArg, _sampler_textures, make_draw
 from shaderworks.errors import check_options
+from shaderworks.gl import draw as gl_draw
 from shaderworks.gl.context import get_context
 from shaderworks.gl.gltypes import is_sampler
 from shaderworks.gl.program import CompiledProgram, ProgramRequest, build_program
@@ -137,8 +138,15 @@ def _stages(compiled: CompiledProgram) -> tuple[tuple[str, str], ...]:
 
 
 def _uniforms(
-    compiled: CompiledProgram, values: Mapping[str, object], fed: Mapping[str, str]
+    compiled: CompiledProgram,
+    values: Mapping[str, object],
+    fed: Mapping[str, str],
+    places: Mapping[str, str],
 ) -> tuple[UniformSource, ...]:
+    def given(name: str) -> str:
+        flag = places.get(name)
+        return f"{flag} {values[name]}" if flag else f"--set {name}={values[name]}"
+
     out: list[UniformSource] = []
     for name in sorted(compiled.uniforms):
         info = compiled.uniforms[name]
@@ -148,9 +156,7 @@ def _uniforms(
         control = compiled.controls.get(name)
         if is_sampler(info.glsl_type):
             if name in values:
-                out.append(
-                    UniformSource(name, glsl_type, "texture", f"--set {name}={values[name]}")
-                )
+                out.append(UniformSource(name, glsl_type, "texture", given(name)))
             elif name in fed:
                 out.append(UniformSource(name, glsl_type, "texture", fed[name]))
             else:
@@ -163,7 +169,7 @@ def _uniforms(
                     )
                 )
         elif name in values:
-            out.append(UniformSource(name, glsl_type, "set", f"--set {name}={values[name]}"))
+            out.append(UniformSource(name, glsl_type, "set", given(name)))
         elif name in fed:
             out.append(UniformSource(name, glsl_type, "fed", fed[name]))
         elif control is not None and control.default is not None:
@@ -229,6 +235,25 @@ def _fed(compiled: CompiledProgram) -> dict[str, str]:
     return fed
 
 
+def _glslviewer_buffers(request: ProgramRequest, compiled: CompiledProgram) -> dict[str, str]:
+    """The samplers glslViewer's passes fill (u_buffer0 from the BUFFER_0 pass ...), when
+    the fragment shader uses them; this report compiles its main pass."""
+    from shaderworks.project.multipass import scan
+
+    if request.fragment is None:
+        return {}
+    passes = scan(request.fragment.text, dict(request.defines))
+    fed: dict[str, str] = {}
+    for i in range(passes.buffers):
+        fed[f"u_buffer{i}"] = f"glslViewer's BUFFER_{i} pass (this file with BUFFER_{i} defined)"
+    for i in range(passes.double_buffers):
+        fed[f"u_doubleBuffer{i}"] = f"glslViewer's DOUBLE_BUFFER_{i} pass, its previous frame"
+    if passes.postprocessing:
+        fed["u_scene"] = "the scene drawn before glslViewer's POSTPROCESSING pass"
+        fed["u_sceneDepth"] = "the depth of the scene drawn before POSTPROCESSING"
+    return {name: what for name, what in fed.items() if name in compiled.uniforms}
+
+
 def _block_members(compiled: CompiledProgram) -> tuple[UniformSource, ...]:
     """Members of uniform blocks filled from the frame (``Matrices { mat4 view; }``)."""
     from shaderworks.gl.blocks import fed_block_members
@@ -243,27 +268,39 @@ def explain_shader(
     vertex: ShaderArg = None,
     fragment: ShaderArg = None,
     geometry: ShaderArg = None,
+    *,
+    places: Mapping[str, str] | None = None,
     **options: Unpack[DrawOptions],
 ) -> ShaderReport:
     """Compile the shaders as ``render`` would and say where every input comes from.
 
     Takes the arguments of :func:`shaderworks.render`; ``uniforms`` are the values the user
-    would ``--set``. Raises :class:`~shaderworks.errors.GLSLError` when the shaders do not
-    compile, like :func:`shaderworks.check`.
+    would give, checked as ``render`` checks them. ``places`` names where each value came
+    from, for messages (the CLI's ``--set``, ``--texture``). Raises
+    :class:`~shaderworks.errors.GLSLError` when the shaders do not compile, like
+    :func:`shaderworks.check`, and the errors ``render`` gives for bad values.
     """
     check_options(options, DRAW_OPTIONS)
     options.setdefault("mesh", "quad")
     spec = make_draw(vertex, fragment, geometry, **options)
+    if places is not None:
+        spec.place = places.get("*", spec.place)
+        spec.places = {k: v for k, v in places.items() if k != "*"}
     get_context()
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         compiled = build_program(spec.request)
-        fed = _fed(compiled)
+        # the values are checked as render checks them (names, types, files, options)
+        textures = _sampler_textures(compiled, spec.uniforms, spec.place, spec.places)
+        gl_draw.apply_uniforms(
+            compiled, None, spec.uniforms, textures, place=spec.place, places=spec.places
+        )
+        fed = {**_fed(compiled), **_glslviewer_buffers(spec.request, compiled)}
         members = _block_members(compiled)
     return ShaderReport(
         conventions=_conventions(spec.request),
         stages=_stages(compiled),
-        uniforms=_uniforms(compiled, spec.uniforms, fed) + members,
+        uniforms=_uniforms(compiled, spec.uniforms, fed, spec.places) + members,
         attributes=_attributes(compiled),
         warnings=tuple(str(w.message) for w in caught),
         inactive=_inactive(spec.request, compiled),

@@ -95,11 +95,7 @@ def _draw_from_args(args: argparse.Namespace):  # noqa: ANN202
         max_vertices=args.max_vertices,
     )
     spec.place = "--set"
-    spec.places = {
-        name: flag
-        for name in uniform_values(args)
-        if not (flag := _flag_of(name, args)).startswith("--set")
-    }
+    spec.places = _non_set_places(args)
     spec.fps = getattr(args, "fps", None) or spec.fps  # iTimeDelta/TimeDelta: one frame at --fps
     return spec
 
@@ -224,6 +220,15 @@ def _glslviewer_runner(args: argparse.Namespace):  # noqa: ANN202
     )
     runner.turntable = args.turntable or None
     return runner
+
+
+def _non_set_places(args: argparse.Namespace) -> dict[str, str]:
+    """The uniforms given by --texture or --channel<n>, and that flag (for messages)."""
+    return {
+        name: flag
+        for name in uniform_values(args)
+        if not (flag := _flag_of(name, args)).startswith("--set")
+    }
 
 
 def _flag_of(name: str, args: argparse.Namespace) -> str:
@@ -433,9 +438,10 @@ def _doctor_shader(args: argparse.Namespace) -> int:
         stages["fragment"],
         stages["geometry"],
         shader=shader,
-        uniforms=parse_sets(args.sets),
+        uniforms=uniform_values(args),
         defines=parse_defines(args.defines),
         include_dirs=args.include_dirs,
+        places={"*": "--set", **_non_set_places(args)},
     )
     print(report.text())
     return 0

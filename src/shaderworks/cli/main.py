@@ -547,6 +547,8 @@ def build_parser() -> argparse.ArgumentParser:
         metavar="NAME=VALUE",
         help="a uniform value you would give render (shown as set)",
     )
+    _add_texture_option(doctor)
+    _add_channel_options(doctor)
 
     convert = sub.add_parser(
         "convert-legacy", help="print the modern GLSL that a legacy shader is up-converted to"
