@@ -173,6 +173,7 @@ class GLRefraction:
     leaves: np.ndarray  # (H, W) bool: the ray left the object (no TIR left unresolved)
     fresnel: np.ndarray  # (H, W) reflectance at the entry
     reflections: np.ndarray  # (H, W) internal (total) reflections met
+    path_length: np.ndarray  # (H, W) distance travelled inside
     covered: np.ndarray  # (H, W) bool: the object is there
 
 
@@ -191,6 +192,7 @@ def render_gl(runner: ProjectRunner) -> GLRefraction:
         leaves=exit_[..., 3] > 0.5,
         fresnel=info[..., 0].astype(np.float64),
         reflections=info[..., 1].astype(np.float64),
+        path_length=info[..., 2].astype(np.float64),
         covered=info[..., 3] > 0.5,
     )
 

@@ -56,6 +56,12 @@ def test_sphere_exit_direction_converges_with_the_search(gl, sphere) -> None:
     assert mean5 < 0.6, mean5
     assert mean1 > 3.0 * mean5, (mean1, mean5)
     assert five.p95 < 2.5, five.p95  # all pixels where the exact ray leaves
+    # the bisection's own bound: the exit lies within half the last bracket, |B(0) - A(0)|
+    # / 2^(n + 1), of the true one (the exact path inside a sphere: 2 r cos(theta_t))
+    bound = rq.CASES["sphere"].search_length / 2**6
+    path_error = np.abs(five.gl.path_length - np.asarray(ref.path_length))[steady]
+    assert path_error.max() < bound + 2e-3, (path_error.max(), bound)
+    assert np.abs(one.gl.path_length - np.asarray(ref.path_length))[steady].max() > 4 * bound
     # and the picture: the same colours as the reference's, up to the rim
     assert five.image_mae < 0.01, five.image_mae
     assert one.image_mae > 2.0 * five.image_mae
