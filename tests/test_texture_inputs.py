@@ -621,3 +621,29 @@ def test_a_numpy_array_feeds_a_sampler(tmp_path: Path) -> None:
     )
     with pytest.raises(sw.ShaderworksError, match="an array can feed a sampler2D or a sampler3D"):
         sw.render(fragment=cube, size=(1, 1), uniforms={"env": data})
+
+
+def test_a_numpy_array_feeds_glslviewer_passes_and_projects(tmp_path: Path) -> None:
+    data = np.full((2, 2, 4), 0.25, np.float32)
+    shader = (
+        "uniform sampler2D u_buffer0;\nuniform sampler2D u_tex0;\nuniform vec2 u_resolution;\n"
+        "void main() {\n    vec2 st = gl_FragCoord.xy / u_resolution;\n#ifdef BUFFER_0\n"
+        "    gl_FragColor = texture2D(u_tex0, st) * 2.0;\n#else\n"
+        "    gl_FragColor = texture2D(u_buffer0, st) + texture2D(u_tex0, st);\n#endif\n}\n"
+    )
+    image = sw.render(fragment=shader, size=(2, 2), uniforms={"u_tex0": data})
+    np.testing.assert_allclose(image, 0.75, atol=1e-6)
+    from shaderworks.project.runner import ProjectRunner
+
+    (tmp_path / "shaderworks.toml").write_text(
+        '[project]\nsize = [2, 2]\n[[passes]]\nfragment = "t.frag"\n'
+    )
+    (tmp_path / "t.frag").write_text(
+        "#version 330\nuniform sampler2D tex;\nout vec4 c;\n"
+        "void main() { c = texture(tex, vec2(0.5)); }\n"
+    )
+    runner = ProjectRunner.open(tmp_path, uniforms={"tex": data})
+    np.testing.assert_allclose(runner.render_frame(0), 0.25, atol=1e-6)
+    first = runner._arrays["tex"][1]
+    runner.render_frame(1)
+    assert runner._arrays["tex"][1] is first  # uploaded once, not every frame

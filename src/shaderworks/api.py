@@ -20,7 +20,6 @@ from shaderworks.diagnose import coverage_warning
 from shaderworks.errors import (
     InputError,
     OptionError,  # noqa: F401  # re-exported: shaderworks.api.OptionError, as before
-    UniformError,
     check_options,
     check_whole,
     did_you_mean,
@@ -31,7 +30,7 @@ from shaderworks.gl.feedback import Capture, run_capture
 from shaderworks.gl.gltypes import is_sampler
 from shaderworks.gl.program import CompiledProgram, ProgramRequest, build_program, request_from
 from shaderworks.gl.targets import check_size, lease_target, return_target
-from shaderworks.gl.textures import texture_for_sampler
+from shaderworks.gl.textures import array_texture, texture_for_sampler
 from shaderworks.glsl.source import ShaderSource, check_include_dirs
 from shaderworks.image import Image, as_image
 from shaderworks.scene.camera import Camera, parse_camera
@@ -356,14 +355,14 @@ def _sampler_textures(
     sampler3D: (D, H, W[, C]); C channels as given, so one channel reads (v, 0, 0, 1))."""
     from shaderworks.uniform_values import coerce_uniform
 
-    textures = {}
+    textures: dict[str, object] = {}
     default_place = place
     for name, value in uniforms.items():
         info = compiled.uniforms.get(name)
         place = (places or {}).get(name, default_place)
         if info is not None and is_sampler(info.glsl_type):
             if isinstance(value, np.ndarray):
-                textures[name] = _array_texture(name, value, info.glsl_type, place)
+                textures[name] = array_texture(name, value, info.glsl_type, place)
                 continue
             if not isinstance(value, str | os.PathLike):
                 if not gl_draw.is_texture(value):  # a number would leave the sampler unbound
@@ -374,22 +373,6 @@ def _sampler_textures(
             # a samplerCube gets a cube map, a sampler3D a volume, from the same file path
             textures[name] = texture_for_sampler(str(path), info.glsl_type, place=name)
     return textures
-
-
-def _array_texture(name: str, array: np.ndarray, sampler: str, place: str) -> object:
-    from shaderworks.gl.textures import texture_2d, texture_3d
-
-    where = f"{place}: {name}"
-    if sampler == "sampler2D":
-        return texture_2d(array, place=where)
-    if sampler == "sampler3D":
-        return texture_3d(array, place=where)
-    raise UniformError(
-        f"{name} is a {sampler}: an array can feed a sampler2D or a sampler3D only",
-        place=place,
-        hint=f"give {name} a file (a folder of six faces or a panorama for a samplerCube), "
-        "or a texture made in the GL layer",
-    )
 
 
 class Renderer:

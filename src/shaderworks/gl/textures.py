@@ -488,3 +488,22 @@ def texture_from_file(
     )
     assert isinstance(texture, moderngl.Texture)  # what the builder made
     return texture
+
+
+def array_texture(
+    name: str, array: np.ndarray, sampler: str, place: str
+) -> moderngl.Texture | moderngl.Texture3D:
+    """A float texture of a NumPy array given for sampler ``name`` (Python callers):
+    a ``sampler2D`` takes (H, W[, C]), row 0 the top; a ``sampler3D`` (D, H, W[, C]); the
+    channels as given (one channel reads (v, 0, 0, 1)). Any other sampler is refused."""
+    where = f"{place}: {name}"
+    if sampler == "sampler2D":
+        return texture_2d(array, place=where)
+    if sampler == "sampler3D":
+        return texture_3d(array, place=where)
+    raise UniformError(
+        f"{name} is a {sampler}: an array can feed a sampler2D or a sampler3D only",
+        place=place,
+        hint=f"give {name} a file (a folder of six faces or a panorama for a samplerCube), "
+        "or a texture made in the GL layer",
+    )

@@ -56,6 +56,7 @@ from shaderworks.gl.pingpong import FeedbackTarget
 from shaderworks.gl.program import CompiledProgram, build_program, request_from
 from shaderworks.gl.targets import RenderTarget, check_size
 from shaderworks.gl.textures import (
+    array_texture,
     cube_faces_from_equirect,
     texture_2d,
     texture_3d,
@@ -177,6 +178,7 @@ class ProjectRunner:
         self._feedback: dict[str, FeedbackTarget] = {}
         self._next_frame = 0  # the frame feedback targets are ready to run
         self._textures: dict[str, object] = {}
+        self._arrays: dict[str, tuple[np.ndarray, object]] = {}  # caller's arrays, uploaded
 
     @classmethod
     def open(
@@ -435,6 +437,9 @@ class ProjectRunner:
                 if name in self.extra_uniforms and gl_draw.is_texture(value):
                     bound[name] = value  # a texture made by the Python caller
                     continue
+                if name in self.extra_uniforms and isinstance(value, np.ndarray):
+                    bound[name] = self._array_texture(name, value, info.glsl_type, place)
+                    continue
                 raise gl_draw.sampler_value_error(name, value, info.glsl_type, place)
             from_cli = name in self.extra_uniforms  # the caller's, not the project file's
             if name in render_pass.inputs and not from_cli:
@@ -452,6 +457,14 @@ class ProjectRunner:
             except InputError as exc:
                 raise _placed(exc, place) from None
         return bound
+
+    def _array_texture(self, name: str, array: np.ndarray, sampler: str, place: str) -> object:
+        """The texture of a caller's array, made once per array (not every frame)."""
+        held = self._arrays.get(name)
+        if held is None or held[0] is not array:
+            held = (array, array_texture(name, array, sampler, place))
+            self._arrays[name] = held
+        return held[1]
 
     # -- rendering ------------------------------------------------------------------
 
