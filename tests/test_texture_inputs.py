@@ -572,6 +572,17 @@ def test_cube_map_filters_across_face_edges(tmp_path: Path, gl) -> None:
     # (llvmpipe filters across edges even without the per-texture switch; a GPU does not)
     got = sample_cube(str(folder), np.array([[1.0, 0.0, 0.999]]))
     assert got[0, 0] == pytest.approx((20 + 180) / 2 / 255, abs=0.02)
+    # the switch itself, which is what a GPU needs: read it back from the texture
+    import ctypes
+
+    from shaderworks.gl.rawgl import gl_call
+    from shaderworks.gl.textures import texture_for_sampler
+
+    cube = texture_for_sampler(str(folder), "samplerCube")
+    cube.use(location=0)
+    value = ctypes.c_int(0)
+    gl_call("glGetTexParameteriv")(0x8513, 0x884F, ctypes.byref(value))  # CUBE_MAP, SEAMLESS
+    assert value.value == 1
 
 
 def test_jpeg_exif_orientation_is_applied(tmp_path: Path, gl) -> None:

@@ -22,6 +22,7 @@ GL_SIGNATURES: dict[str, tuple[object, tuple[object, ...]]] = {
     "glDeleteTextures": (None, (ctypes.c_int, ctypes.POINTER(ctypes.c_uint))),
     "glBindTexture": (None, (ctypes.c_uint, ctypes.c_uint)),
     "glTexParameteri": (None, (ctypes.c_uint, ctypes.c_uint, ctypes.c_int)),
+    "glGetTexParameteriv": (None, (ctypes.c_uint, ctypes.c_uint, ctypes.c_void_p)),
     "glTexImage3D": (
         None,
         (ctypes.c_uint, ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int, ctypes.c_int)
