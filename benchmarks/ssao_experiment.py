@@ -298,20 +298,23 @@ def _measure(
     best = min(mean, key=mean.__getitem__)
     print(f"lowest mean MAE: {best} ({mean[best]:.3f})")
 
-    fig, axes = plt.subplots(1, len(scenes), figsize=(5 * len(scenes), 4), squeeze=False)
+    fig, axes = plt.subplots(1, len(scenes), figsize=(5 * len(scenes) + 2, 4), squeeze=False)
+    colours = plt.get_cmap("tab20")
     for ax, scene in zip(axes[0], scenes, strict=True):
-        for variant in variants:
+        for i, variant in enumerate(variants):
             ax.plot(
                 samples,
                 [table[(scene, variant.name, n)][0] for n in samples],
-                "o-",
+                "o-" if i % 2 == 0 else "s--",
+                color=colours(i % 20),
                 label=variant.name,
             )
         ax.set_xscale("log", base=2)
+        ax.set_yscale("log")  # the bad variants are 30 times off: keep the good ones apart
         ax.set_xlabel("samples")
         ax.set_ylabel("MAE vs reference")
         ax.set_title(f"{scene} (R = {ao_common.SCENES[scene] * scale:g})")
-    axes[0][-1].legend(fontsize=7)
+    axes[0][-1].legend(fontsize=7, loc="upper left", bbox_to_anchor=(1.02, 1.0))
     fig.tight_layout()
     _save(fig, OUT / "mae.png")
     columns = 4
