@@ -4,7 +4,9 @@
 //   area, rotated per pixel in a 4x4 pattern that a 4x4 blur removes) are reprojected to
 //   camera-space points q_i, each stands for a disk F_i of radius r_i, whose projection onto
 //   p's cosine-weighted hemisphere is accumulated. Writes accessibility (1 = open, as the
-//   reference's ambient_occlusion) to r; background pixels (position.w == 0) get 1.
+//   reference's ambient_occlusion) to r; background pixels (position.w == 0) get 1, and so
+//   does every pixel when Radius <= 0 (a shader cannot refuse it: benchmarks/ssao_experiment.py
+//   and the reference do, with an error).
 //   The slide-56 experiments are the options below (ssao_method2_occluder.glsl,
 //   ssao_method2_radius.glsl).
 // use: fragment = "<shaderworks/effects/ssao_method2.frag>",
