@@ -223,3 +223,19 @@ def test_doctor_knows_glslviewers_buffers(tmp_path: Path) -> None:
     )
     rows = _rows(sw.explain_shader(fragment=shader))
     assert rows["u_buffer0"][0] == "texture" and "BUFFER_0 pass" in rows["u_buffer0"][1]
+
+
+def test_doctor_and_render_agree_on_texture_sizes(files: Path) -> None:
+    shader = (
+        "uniform sampler2D u_tex0;\nuniform vec2 u_tex0Resolution;\n"
+        "uniform float u_tex1Resolution;\nuniform sampler2D u_tex1;\n"
+        "void main() { gl_FragColor = vec4(u_tex0Resolution, u_tex1Resolution, 1.0)"
+        " + 0.0 * texture2D(u_tex0, vec2(0.5)) + 0.0 * texture2D(u_tex1, vec2(0.5)); }\n"
+    )
+    chan = str(files / "chan.png")
+    rows = _rows(sw.explain_shader(fragment=shader, uniforms={"u_tex0": chan, "u_tex1": chan}))
+    assert rows["u_tex0Resolution"][0] == "fed"
+    assert rows["u_tex1Resolution"][0] == "zero"  # a float is not a size: render leaves it 0
+    with pytest.warns(UserWarning, match=r"uniform u_tex1Resolution never given a value"):
+        image = sw.render(fragment=shader, size=(1, 1), uniforms={"u_tex0": chan, "u_tex1": chan})
+    np.testing.assert_allclose(image[0, 0], [6, 4, 0, 1])

@@ -223,15 +223,13 @@ def _fed(compiled: CompiledProgram) -> dict[str, str]:
     fed: dict[str, str] = {}
     for name, _info, _fed_type in gl_draw._builtin_plan(compiled):
         fed[name] = builtin_meaning(name)
-    for name in compiled.uniforms:
-        base = name.removesuffix("Resolution")
-        sampler = compiled.uniforms.get(base)
-        if base != name and sampler is not None and is_sampler(sampler.glsl_type):
-            fed[name] = f"the size of the texture bound to {base} (0 while none is)"
-    if "iChannelResolution" in compiled.uniforms:
-        fed["iChannelResolution"] = "each iChannel's texture size (0 where none is bound)"
-    if "iChannelTime" in compiled.uniforms:
-        fed["iChannelTime"] = "the time in seconds, for every channel"
+    for name, sampler in gl_draw.texture_size_uniforms(compiled).items():
+        if name == "iChannelTime":
+            fed[name] = "the time in seconds, for every channel"
+        elif name == "iChannelResolution":
+            fed[name] = "each iChannel's texture size (0 where none is bound)"
+        else:
+            fed[name] = f"the size of the texture bound to {sampler} (0 while none is)"
     return fed
 
 

@@ -470,9 +470,10 @@ def unfed_uniforms(
     chapter)."""
     given = {compiled.renamed.get(k, k) for k in values}
     fed = {name for name, _info, _type in _builtin_plan(compiled)}
-    out: list[str] = []
+    sizes = texture_size_uniforms(compiled)  # 0 while their sampler has no texture, which
+    out: list[str] = []  # is reported with the sampler itself
     for name, info in compiled.uniforms.items():
-        if name in given or name in fed or name in _CHANNEL_ARRAYS:
+        if name in given or name in fed or name in sizes:
             continue
         if is_sampler(info.glsl_type):
             if textures.get(name) is None:
@@ -481,10 +482,6 @@ def unfed_uniforms(
         control = compiled.controls.get(name)
         if control is not None and control.default is not None:
             continue
-        base = name.removesuffix("Resolution")
-        sampler = compiled.uniforms.get(base) if base != name else None
-        if sampler is not None and is_sampler(sampler.glsl_type):
-            continue  # the sampler's size: reported with the sampler when none is bound
         out.append(name)
     return sorted(out)
 
@@ -575,18 +572,36 @@ def apply_uniforms(
         _feed_channel_arrays(compiled, float(matrices.state.time), values, textures)
 
 
+def texture_size_uniforms(compiled: CompiledProgram) -> dict[str, str]:
+    """glslViewer's size uniforms of this program: ``uniform vec2 <sampler>Resolution``
+    (``u_tex0Resolution`` for ``u_tex0``; a ``vec3`` too) -> the sampler it measures, and
+    Shadertoy's ``iChannelResolution`` / ``iChannelTime`` arrays -> ``iChannel``."""
+    out: dict[str, str] = {}
+    for name, info in compiled.uniforms.items():
+        base = name.removesuffix("Resolution")
+        sampler = compiled.uniforms.get(base) if base != name else None
+        if sampler is None or not is_sampler(sampler.glsl_type):
+            continue
+        if info.glsl_type in ("vec2", "vec3") and info.array_length == 1:
+            out[name] = base
+    for name, glsl_type in _CHANNEL_ARRAYS.items():
+        channel = compiled.uniforms.get(name)
+        if channel is not None and channel.glsl_type == glsl_type:
+            out[name] = "iChannel"
+    return out
+
+
 def _feed_texture_sizes(
     compiled: CompiledProgram, values: Mapping[str, object], textures: Mapping[str, object]
 ) -> None:
     """glslViewer's ``uniform vec2 <sampler>Resolution`` (``u_tex0Resolution`` for
     ``u_tex0``): the bound texture's width and height (a ``vec3`` also gets its depth, or
     1), unless the user set it. Left alone (0) where no texture is bound."""
-    for name, texture in textures.items():
-        info = compiled.uniforms.get(f"{name}Resolution")
-        if info is None or f"{name}Resolution" in values or not is_texture(texture):
+    for size_name, name in texture_size_uniforms(compiled).items():
+        texture = textures.get(name)
+        if size_name in values or not is_texture(texture) or name == "iChannel":
             continue
-        if info.glsl_type not in ("vec2", "vec3") or info.array_length != 1:
-            continue
+        info = compiled.uniforms[size_name]
         width, height, *depth = texture.size  # type: ignore[attr-defined]
         size = (float(width), float(height), float(depth[0]) if depth else 1.0)
         info.member.value = size[: 2 if info.glsl_type == "vec2" else 3]
