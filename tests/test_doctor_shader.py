@@ -230,7 +230,7 @@ def test_doctor_and_render_agree_on_texture_sizes(files: Path) -> None:
         "uniform sampler2D u_tex0;\nuniform vec2 u_tex0Resolution;\n"
         "uniform float u_tex1Resolution;\nuniform sampler2D u_tex1;\n"
         "void main() { gl_FragColor = vec4(u_tex0Resolution, u_tex1Resolution, 1.0)"
-        " + 0.0 * texture2D(u_tex0, vec2(0.5)) + 0.0 * texture2D(u_tex1, vec2(0.5)); }\n"
+        " * texture2D(u_tex0, vec2(0.5)).a * texture2D(u_tex1, vec2(0.5)).a; }\n"
     )
     chan = str(files / "chan.png")
     rows = _rows(sw.explain_shader(fragment=shader, uniforms={"u_tex0": chan, "u_tex1": chan}))
