@@ -460,7 +460,7 @@ def _check_channels(compiled: CompiledProgram, args: argparse.Namespace) -> list
         info = compiled.uniforms.get(name)
         if info is None or not is_sampler(info.glsl_type):
             raise UniformError(
-                f"{flag} {path}: the shader has no active sampler {name}",
+                f"{path}: the shader has no active sampler {name}",
                 place=flag,
                 hint=f"sample {name} in the shader (texture({name}, uv)), or drop {flag}",
             )

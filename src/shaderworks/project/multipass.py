@@ -250,8 +250,8 @@ def glslviewer_project(
                 mesh_name = text
     elif mesh is not None and os.fspath(mesh) != "quad":
         raise InputError(
-            f"mesh={os.fspath(mesh)!r}: a glslViewer shader draws a model only with a vertex "
-            "shader",
+            f"mesh {os.fspath(mesh)!r} (--mesh): a glslViewer shader draws a model only with "
+            "a vertex shader",
             hint="give the model's vertex shader too (--vertex), or leave the mesh out",
         )
     builder = _Builder(fragment, file, dict(defines or {}), {}, [])
