@@ -137,8 +137,7 @@ def test_reference_feeds_texture_sizes_and_uniform_arrays(
     got = []
     for name, text in (("viewer.frag", viewer), ("toy.glsl", toy)):
         (tmp_path / name).write_text(text)
-        job = cc.jobs_for("mine", tmp_path, [])
-        job = next(j for j in job if j.name == name)
+        job = next(j for j in cc.jobs_for("mine", tmp_path, []) if j.name == name)
         job.inputs.images.append(tmp_path / "img.png")
         reference, _ = cc.build_reference(job, job.text)
         reference.uniforms = cc.convention_uniforms(cc.SIZE, {n: (5, 3) for n in reference.images})
