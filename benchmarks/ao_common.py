@@ -29,7 +29,7 @@ from shaderworks.project.schema import Project, load_project
 HERE = Path(__file__).resolve().parent
 SCENE_DIR = HERE / "ao_scenes"
 # scene name -> the feeler length R (world units) it is measured at
-SCENES: dict[str, float] = {"knot": 0.5, "corner": 0.6, "vase": 0.4}
+SCENES: dict[str, float] = {"knot": 0.5, "corner": 0.6, "vase": 0.6}
 GBUFFER = "gbuffer"
 
 

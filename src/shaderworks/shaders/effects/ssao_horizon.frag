@@ -9,7 +9,8 @@
 //   SAMPLES taps in all (default 16): SLICES = 2 up to 16 samples, else 4; STEPS =
 //   SAMPLES / (2 SLICES). With THICKNESS (a define, 0..1, default 0 = off) a tap below the
 //   current horizon pulls it back down by that fraction: GTAO's thickness heuristic, so
-//   thin occluders do not hide everything behind them.
+//   thin occluders do not hide everything behind them. REACH (default 1) scales the
+//   distance within which a tap counts as an occluder (1: exactly the feelers' R).
 // use: a fullscreen pass with inputs gPosition, gNormal, noiseTex; defines SAMPLES,
 //   THICKNESS; uniform Radius (> 0)
 #version 330 core
@@ -23,6 +24,9 @@
 #define SLICES 4
 #endif
 #define STEPS ((SAMPLES + 2 * SLICES - 1) / (2 * SLICES))
+#ifndef REACH
+#define REACH 1.0
+#endif
 #ifndef THICKNESS
 #define THICKNESS 0.0
 #endif
@@ -32,7 +36,9 @@ in vec2 uv;
 uniform sampler2D gPosition;
 uniform sampler2D gNormal;
 uniform sampler2D noiseTex;
-uniform mat4 ProjectionMatrix;
+// the camera's projection alone (LearnOpenGL's name): in a pass that does not use
+// CameraMatrix, shaderworks' ProjectionMatrix is world-to-clip (the lecture's convention)
+uniform mat4 projection;
 uniform float Radius;  // @ui min=0.01 max=2.0
 
 out vec4 ao;
@@ -61,7 +67,7 @@ void main() {
     }
     ivec2 size = textureSize(gPosition, 0);
     // Radius in pixels at the receiver's depth
-    float radiusPixels = Radius * ProjectionMatrix[1][1] * 0.5 * float(size.y) / -p.z;
+    float radiusPixels = Radius * projection[1][1] * 0.5 * float(size.y) / -p.z;
     if (radiusPixels < 1.0) {
         ao = vec4(1.0);  // R smaller than a pixel: the G-buffer cannot see any occluder
         return;
@@ -105,7 +111,7 @@ void main() {
                 }
                 vec3 h = s4.xyz - p;
                 float len = length(h);
-                if (len >= Radius || len < 1e-6) {
+                if (len >= REACH * Radius || len < 1e-6) {
                     continue;  // beyond the feelers' reach
                 }
                 float c = dot(h, v) / len;

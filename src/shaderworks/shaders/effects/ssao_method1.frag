@@ -1,15 +1,18 @@
 // description: SSAO method 1 of the lecture (slide 54): sample points in the hemisphere of
 //   radius Radius about the receiver's normal, each projected to the screen and checked
 //   against the z-buffer from the viewpoint: a point behind the visible surface there is
-//   occluded, if that surface lies within Radius of the receiver (the range check) and,
-//   with Thickness > 0, the point lies less than Thickness behind it (surfaces as slabs of
-//   that thickness instead of infinitely thick). Output: accessibility, 1 - the occluded
-//   fraction (1 = open, as the reference), before the blur pass.
+//   occluded, if that surface passes the range check and, with Thickness > 0, the point
+//   lies less than Thickness behind it (surfaces as slabs of that thickness instead of
+//   infinitely thick). Output: accessibility, 1 - the occluded fraction (1 = open, as the
+//   reference), before the blur pass.
 //   Kernel: SAMPLES points, Hammersley directions (cosine-weighted) at distances
-//   (k + 0.5) / SAMPLES * Radius, k a bit-reversal permutation of i, turned per pixel by the
-//   4x4 noise texture (noise_rotation).
+//   mix(NEAREST, 1, base-3 radical inverse of i + 1) * Radius, turned per pixel by the 4x4
+//   noise texture (noise_rotation). Range check RANGE: 2 (default) the visible surface's
+//   depth within Radius of the receiver's, 1 its distance within Radius, 0 none (the
+//   depth buffer as infinitely thick: everything behind the nearest surface occluded).
 // use: a fullscreen pass with inputs gPosition, gNormal, gDepth (the G-buffer) and noiseTex;
-//   defines SAMPLES (default 16); uniforms Radius (> 0), Thickness (0 = infinite)
+//   defines SAMPLES (default 16), RANGE, NEAREST (0..1, default 0); uniforms Radius (> 0),
+//   Thickness (0 = infinite)
 #version 330 core
 #include <shaderworks/effects/hammersley.glsl>
 #include <shaderworks/effects/hemisphere_point.glsl>
@@ -20,6 +23,12 @@
 #ifndef SAMPLES
 #define SAMPLES 16
 #endif
+#ifndef RANGE
+#define RANGE 2
+#endif
+#ifndef NEAREST
+#define NEAREST 0.0
+#endif
 
 in vec2 uv;
 
@@ -27,7 +36,10 @@ uniform sampler2D gPosition;
 uniform sampler2D gNormal;
 uniform sampler2D gDepth;
 uniform sampler2D noiseTex;
-uniform mat4 ProjectionMatrix;
+// the camera's projection alone (LearnOpenGL's name): in a pass that does not use
+// CameraMatrix, shaderworks' ProjectionMatrix is world-to-clip (the lecture's convention)
+uniform mat4 projection;
+uniform mat4 InverseProjectionMatrix;
 uniform float Radius;     // @ui min=0.01 max=2.0
 uniform float Thickness;  // @ui min=0.0 max=2.0
 
@@ -46,7 +58,6 @@ void main() {
         n = -n;  // a back face: its open side is the one facing the camera
     }
     mat3 frame = noise_rotation(noiseTex, gl_FragCoord.xy, n);
-    mat4 inverseProjection = inverse(ProjectionMatrix);
     vec2 size = vec2(textureSize(gDepth, 0));
 
     // start the points off the surface by a little, against self-occlusion of facets
@@ -61,8 +72,8 @@ void main() {
             d += f * float(k % 3);
             f /= 3.0;
         }
-        vec3 q = origin + frame * hemisphere_point(u, d * Radius);
-        vec3 s = view_to_uv(q, ProjectionMatrix);
+        vec3 q = origin + frame * hemisphere_point(u, mix(NEAREST, 1.0, d) * Radius);
+        vec3 s = view_to_uv(q, projection);
         if (any(lessThan(s.xy, vec2(0.0))) || any(greaterThanEqual(s.xy, vec2(1.0)))) {
             continue;  // off screen: no information, counted open
         }
@@ -70,9 +81,15 @@ void main() {
         if (depth >= 1.0) {
             continue;  // background in front of nothing
         }
-        vec3 visible = view_position_from_depth(s.xy, depth, inverseProjection);
+        vec3 visible = view_position_from_depth(s.xy, depth, InverseProjectionMatrix);
         bool behind = visible.z > q.z;  // the camera looks down -z: larger z is nearer
+#if RANGE == 1
         bool inRange = distance(visible, p) < Radius;
+#elif RANGE == 2
+        bool inRange = abs(visible.z - p.z) < Radius;
+#else
+        bool inRange = true;
+#endif
         bool thin = Thickness <= 0.0 || visible.z - q.z < Thickness;
         if (behind && inRange && thin) {
             ++occluded;

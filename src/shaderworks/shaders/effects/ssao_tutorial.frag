@@ -21,7 +21,9 @@ in vec2 uv;
 uniform sampler2D gPosition;
 uniform sampler2D gNormal;
 uniform sampler2D noiseTex;
-uniform mat4 ProjectionMatrix;
+// the camera's projection alone (LearnOpenGL's name): in a pass that does not use
+// CameraMatrix, shaderworks' ProjectionMatrix is world-to-clip (the lecture's convention)
+uniform mat4 projection;
 uniform float Radius;  // @ui min=0.01 max=2.0
 uniform float Bias;    // @ui min=0.0 max=0.1
 
@@ -50,7 +52,7 @@ void main() {
     float occlusion = 0.0;
     for (int i = 0; i < SAMPLES; ++i) {
         vec3 q = p + tbn * kernel_point(i) * Radius;
-        vec4 clip = ProjectionMatrix * vec4(q, 1.0);
+        vec4 clip = projection * vec4(q, 1.0);
         vec2 quv = clip.xy / clip.w * 0.5 + 0.5;
         // the tutorial's G-buffer samples nearest, clamped to the edge
         ivec2 texel = clamp(ivec2(quv * size), ivec2(0), ivec2(size) - 1);
