@@ -243,6 +243,7 @@ class Inputs:
     vertex: Path | None = None
     model: Path | None = None
     cubemap: Path | None = None  # glslViewer's -C environment map
+    pinned_date: bool = False  # iDate/u_date given to the tool with --set (after a mismatch)
     stand_in_samplers: bool = False  # named holds generated images for unfed u_texN/iChannelN
 
     def all_images(self) -> list[Path]:
@@ -634,7 +635,9 @@ def _attribute_role(name: str) -> str:
 
 
 def _date() -> tuple[float, float, float, float]:
-    now = time.time()
+    """The local date ``TIME`` seconds after now: a clock started now, read at ``TIME``
+    (Shadertoy's iDate and glslViewer's u_date run with the time)."""
+    now = time.time() + TIME
     t = time.localtime(now)
     seconds = t.tm_hour * 3600 + t.tm_min * 60 + t.tm_sec + now % 1.0
     return (float(t.tm_year), float(t.tm_mon), float(t.tm_mday), float(seconds))
@@ -868,6 +871,7 @@ class Runner:
         from shaderworks.gl.worker import ProcessGLWorker
 
         self.stand_ins = stand_ins  # where stand-ins for missing images go (None: none)
+        self._pins: dict[str, Any] = {}  # uniform values given to the tool with --set
         self.tool = ProcessGLWorker(name="compat-tool")
         self.reference = ProcessGLWorker(name="compat-reference")
         self.timeout = timeout
@@ -885,6 +889,8 @@ class Runner:
             argv += ["--set", f"{names}{i}={image}"]
         for name, image in job.inputs.named.items():
             argv += ["--set", f"{name}={image}"]
+        for name, value in self._pins.items():
+            argv += ["--set", f"{name}=" + ",".join(repr(float(v)) for v in value)]
         if job.inputs.vertex is not None:
             argv += ["--vertex", str(job.inputs.vertex), "--mesh", "quad"]
         return argv
@@ -1038,6 +1044,18 @@ class Runner:
             nan = bool(np.isnan(ref["image"][..., :channels]).any())
             noted = NAN_BOTH if nan else FLAT if flat else ""
             return result("pass", noted, max_diff=worst, bad_pixels=bad)
+        dates = [n for n in ("iDate", "u_date") if re.search(rf"\b{n}\b", code)]
+        if dates and not job.inputs.pinned_date:
+            # a clock differs by the moment each render read it: pin the reference's date in
+            # the tool too (--set, as the tool's README says for reproducible pictures)
+            pinned = dataclasses.replace(job.inputs, pinned_date=True)
+            self._pins = {n: reference.uniforms[n] for n in dates}
+            try:
+                outcome = self._run(dataclasses.replace(job, inputs=pinned))
+            finally:
+                self._pins = {}
+            outcome.detail = "; ".join(t for t in ("date pinned with --set", outcome.detail) if t)
+            return outcome
         thumbs = self._thumbnails(job, tool_image, ref["image"], alpha)
         if self._unstable(job, reference, tool_image, ref["image"], alpha):
             return result(
