@@ -263,6 +263,32 @@ def test_ao_split_across_processes_matches_one_process(monkeypatch: pytest.Monke
     assert len(set(one[0].tolist())) > 5
 
 
+def test_ao_workers_do_not_run_an_unguarded_script_again(tmp_path: Path) -> None:
+    """A script without ``if __name__ == "__main__":`` splits across spawned workers and
+    runs once (spawn would otherwise import it again in every worker)."""
+    import subprocess
+    import sys
+
+    script = tmp_path / "unguarded.py"
+    script.write_text(
+        "import numpy as np\n"
+        "from shaderworks.reference import ao\n"
+        "from shaderworks.scene.mesh import load_mesh\n"
+        "ao.BLOCK_RAYS = 8\n"  # one point per block: six blocks for two workers
+        "print('start', flush=True)\n"
+        "pts = np.column_stack([np.linspace(-0.5, 0.5, 6), np.zeros(6), np.zeros(6)])\n"
+        "up = np.tile([0, 0, 1.0], (6, 1))\n"
+        "a, _ = ao.ambient_occlusion_points(load_mesh('plane'), pts, up, 1.0, rays=8, workers=2)\n"
+        "print('done', a.tolist())\n"
+    )
+    result = subprocess.run(
+        [sys.executable, str(script)], capture_output=True, text=True, timeout=120
+    )
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.split("\n")[:2] == ["start", "done [1.0, 1.0, 1.0, 1.0, 1.0, 1.0]"]
+    assert "worker processes failed" not in result.stderr
+
+
 def test_ao_of_a_view_matches_the_points_and_masks_the_background() -> None:
     scene = _floor_and_square(0.6, 0.4)
     view = View(tuple(scene), Camera(eye=(0.0, -2.5, 2.0), target=(0, 0, 0.3)), (24, 18))

@@ -19,10 +19,15 @@ error, so it is a safe bound.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import multiprocessing as mp
 import os
+import sys
+import warnings
+from collections.abc import Iterator
 from concurrent.futures import ProcessPoolExecutor
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass
 from typing import Any
 
@@ -187,11 +192,41 @@ def _open_counts(
             )
         )
     context = mp.get_context("spawn")  # never fork a process that may hold a GL context
-    with ProcessPoolExecutor(
-        workers, mp_context=context, initializer=_worker_init, initargs=(scene.objects,)
-    ) as pool:
-        results = list(pool.map(_worker_blocks, jobs))
+    try:
+        with (
+            _main_not_reimported(),
+            ProcessPoolExecutor(
+                workers, mp_context=context, initializer=_worker_init, initargs=(scene.objects,)
+            ) as pool,
+        ):
+            results = list(pool.map(_worker_blocks, jobs))
+    except (BrokenProcessPool, OSError) as exc:
+        warnings.warn(
+            f"the reference's worker processes failed ({exc}); tracing in this process",
+            RuntimeWarning,
+            stacklevel=4,
+        )
+        return _open_counts(scene, points, normals, radius, rays, seed, 1)
     return np.concatenate([part for parts in results for part in parts])
+
+
+@contextlib.contextmanager
+def _main_not_reimported() -> Iterator[None]:
+    """Spawned workers import only shaderworks, not the caller's script: a script without an
+    ``if __name__ == "__main__":`` guard (or one fed on stdin) would otherwise run again in
+    every worker. The workers need nothing from it (their functions live in this module)."""
+    main = sys.modules.get("__main__")
+    if main is None:
+        yield
+        return
+    saved = {k: main.__dict__[k] for k in ("__file__", "__spec__") if k in main.__dict__}
+    main.__dict__.pop("__file__", None)
+    main.__dict__["__spec__"] = None
+    try:
+        yield
+    finally:
+        main.__dict__.pop("__spec__", None)
+        main.__dict__.update(saved)
 
 
 def ambient_occlusion_points(
