@@ -105,9 +105,17 @@ def with_scene(
     defines: Mapping[str, object] | None = None,
 ) -> ProjectRunner:
     """A runner of ``method``'s AO passes on scene ``scene`` (see :func:`scene_project`),
-    its R set as the uniform ``Radius`` unless ``uniforms`` say otherwise."""
+    its R set as the uniform ``Radius`` unless ``uniforms`` say otherwise.
+
+    Raises:
+        InputError: a ``Radius`` that is not a positive finite number, an unknown scene, a
+            method project without a ``gbuffer`` target.
+    """
+    from shaderworks.reference.scene import check_radius
+
     project = scene_project(method, scene, size)
     values: dict[str, object] = {"Radius": SCENES[scene], **(uniforms or {})}
+    values["Radius"] = check_radius(values["Radius"], "Radius")  # type: ignore[arg-type]
     return ProjectRunner(project, uniforms=values, defines=defines)
 
 
