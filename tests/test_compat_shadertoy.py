@@ -294,3 +294,22 @@ def test_a_brace_left_open_is_blamed_on_the_users_file(tmp_path: Path) -> None:
     with pytest.raises(GLSLError) as info:
         sw.check(fragment=shader)
     assert f"is left open before the end of {shader}" in (info.value.hint or "")
+
+
+def test_channels_read_files_with_shadertoys_mipmapped_default(tmp_path: Path) -> None:
+    """Shadertoy samples a channel image with mipmaps (and repeat); other samplers get none.
+    Options given with the file replace the default."""
+    from PIL import Image
+
+    checker = np.array([[[255, 255, 255], [0, 0, 0]], [[0, 0, 0], [255, 255, 255]]], np.uint8)
+    Image.fromarray(checker).save(tmp_path / "checker.png")
+    shader = (
+        "void mainImage(out vec4 c, in vec2 p) {\n"
+        "    c = vec4(textureLod(iChannel0, vec2(0.25, 0.25), 1.0).rgb, 1.0);\n"
+        "}\n"
+    )
+    chan = str(tmp_path / "checker.png")
+    mipmapped = sw.render(fragment=shader, size=(1, 1), uniforms={"iChannel0": chan})
+    np.testing.assert_allclose(mipmapped[0, 0, :3], 0.5, atol=2 / 255)  # level 1: the mean
+    plain = sw.render(fragment=shader, size=(1, 1), uniforms={"iChannel0": chan + ":nearest"})
+    assert plain[0, 0, 0] in (0.0, 1.0)  # no mipmaps: one texel of level 0

@@ -30,7 +30,7 @@ from shaderworks.gl.feedback import Capture, run_capture
 from shaderworks.gl.gltypes import is_sampler
 from shaderworks.gl.program import CompiledProgram, ProgramRequest, build_program, request_from
 from shaderworks.gl.targets import check_size, lease_target, return_target
-from shaderworks.gl.textures import array_texture, texture_for_sampler
+from shaderworks.gl.textures import array_texture, sampler_defaults, texture_for_sampler
 from shaderworks.glsl.source import ShaderSource, check_include_dirs
 from shaderworks.image import Image, as_image
 from shaderworks.scene.camera import Camera, parse_camera
@@ -371,7 +371,9 @@ def _sampler_textures(
                 continue
             path = coerce_uniform(name, value, info.glsl_type, info.array_length, place=place)
             # a samplerCube gets a cube map, a sampler3D a volume, from the same file path
-            textures[name] = texture_for_sampler(str(path), info.glsl_type, place=name)
+            textures[name] = texture_for_sampler(
+                str(path), info.glsl_type, place=name, defaults=sampler_defaults(name)
+            )
     return textures
 
 

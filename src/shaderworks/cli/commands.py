@@ -452,7 +452,7 @@ def _check_channels(compiled: CompiledProgram, args: argparse.Namespace) -> list
     one line per channel to print."""
     from shaderworks.errors import UniformError
     from shaderworks.gl.gltypes import is_sampler
-    from shaderworks.gl.textures import texture_for_sampler
+    from shaderworks.gl.textures import sampler_defaults, texture_for_sampler
 
     lines: list[str] = []
     for name, path in channel_values(args).items():
@@ -464,7 +464,9 @@ def _check_channels(compiled: CompiledProgram, args: argparse.Namespace) -> list
                 place=flag,
                 hint=f"sample {name} in the shader (texture({name}, uv)), or drop {flag}",
             )
-        texture = texture_for_sampler(path, info.glsl_type, place=flag)
+        texture = texture_for_sampler(
+            path, info.glsl_type, place=flag, defaults=sampler_defaults(name)
+        )
         lines.append(f"{name}: {path} ({'x'.join(str(n) for n in texture.size)})")
     return lines
 

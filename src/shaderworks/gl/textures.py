@@ -11,6 +11,7 @@ samples.
 from __future__ import annotations
 
 import os
+import re
 import stat
 import warnings
 from collections.abc import Callable, Sequence
@@ -284,6 +285,16 @@ def cube_faces_from_equirect(panorama: np.ndarray, size: int | None = None) -> l
 _FILE_SAMPLERS = {"sampler2D": "2d", "sampler3D": "3d", "samplerCube": "cube"}
 
 
+_SHADERTOY_CHANNEL = re.compile(r"iChannel[0-3]")
+
+
+def sampler_defaults(name: str) -> SamplerOptions:
+    """How sampler ``name`` reads a file given without options: Shadertoy's channels
+    (``iChannel0..3``) as Shadertoy's defaults (mipmapped, repeating), any other sampler
+    linear and repeating without mipmaps."""
+    return SamplerOptions(mipmap=bool(_SHADERTOY_CHANNEL.fullmatch(name)))
+
+
 def texture_for_sampler(
     path: str | os.PathLike[str],
     glsl_type: str,
@@ -291,12 +302,13 @@ def texture_for_sampler(
     filter: str = "linear",
     wrap: str = "repeat",
     place: str | None = None,
+    defaults: SamplerOptions | None = None,
 ) -> moderngl.Texture | moderngl.Texture3D | moderngl.TextureCube:
     """The texture a sampler uniform of type ``glsl_type`` samples when given a file.
 
     ``path`` may carry sampling options, ``FILE:wrap=clamp,filter=nearest,mipmap,flip=y``
-    (:func:`~shaderworks.uniform_values.split_sampler_value`); they override ``filter``
-    and ``wrap``.
+    (:func:`~shaderworks.uniform_values.split_sampler_value`); they replace the defaults:
+    ``defaults`` (:func:`sampler_defaults` gives a uniform's), else ``filter`` and ``wrap``.
 
     * ``sampler2D``: the image (or ``.npy``) as a 2D texture (:func:`texture_from_file`);
     * ``samplerCube``: a folder of six face images (:func:`~shaderworks.io.images.
@@ -315,7 +327,7 @@ def texture_for_sampler(
     kind = _FILE_SAMPLERS.get(glsl_type)
     name, options = split_sampler_value(os.fspath(path), place=place)
     if options == SamplerOptions():
-        options = SamplerOptions(wrap=wrap, filter=filter)
+        options = defaults or SamplerOptions(wrap=wrap, filter=filter)
     file = Path(name)
     where = place or str(file)
     if kind is None:

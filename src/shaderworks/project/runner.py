@@ -58,6 +58,7 @@ from shaderworks.gl.targets import RenderTarget, check_size
 from shaderworks.gl.textures import (
     array_texture,
     cube_faces_from_equirect,
+    sampler_defaults,
     texture_2d,
     texture_3d,
     texture_cube,
@@ -453,7 +454,9 @@ class ProjectRunner:
                 base_dir=None if from_cli else self.project.root,
             )
             try:
-                bound[name] = texture_for_sampler(str(path), info.glsl_type, place=place)
+                bound[name] = texture_for_sampler(
+                    str(path), info.glsl_type, place=place, defaults=sampler_defaults(name)
+                )
             except InputError as exc:
                 raise _placed(exc, place) from None
         return bound
