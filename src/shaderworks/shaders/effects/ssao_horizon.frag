@@ -39,7 +39,7 @@ uniform sampler2D noiseTex;
 // the camera's projection alone (LearnOpenGL's name): in a pass that does not use
 // CameraMatrix, shaderworks' ProjectionMatrix is world-to-clip (the lecture's convention)
 uniform mat4 projection;
-uniform float Radius;  // @ui min=0.01 max=2.0
+uniform float Radius;  // @ui min=0.05 max=2 step=0.05 default=0.5 label="feeler length R"
 
 out vec4 ao;
 

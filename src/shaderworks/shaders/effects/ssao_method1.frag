@@ -40,8 +40,8 @@ uniform sampler2D noiseTex;
 // CameraMatrix, shaderworks' ProjectionMatrix is world-to-clip (the lecture's convention)
 uniform mat4 projection;
 uniform mat4 InverseProjectionMatrix;
-uniform float Radius;     // @ui min=0.01 max=2.0
-uniform float Thickness;  // @ui min=0.0 max=2.0
+uniform float Radius;     // @ui min=0.05 max=2 step=0.05 default=0.5 label="feeler length R"
+uniform float Thickness;  // @ui min=0 max=2 step=0.05 default=0 label="thickness (0 = infinite)"
 
 out vec4 ao;
 
