@@ -29,6 +29,7 @@ __all__ = [
     "gl_session",
     "explain_shader",
     "reference",
+    "bake_ao",
 ]
 
 from shaderworks import hooks as _hooks
@@ -37,6 +38,7 @@ from shaderworks.errors import GLSLError, ShaderworksError
 if TYPE_CHECKING:
     from shaderworks import reference
     from shaderworks.api import capture, check, load_mesh, render
+    from shaderworks.bake import bake_ao
     from shaderworks.explain import explain_shader
     from shaderworks.gl import gl_session
     from shaderworks.gl.worker import GLWorker, ProcessGLWorker
@@ -60,6 +62,7 @@ _LAZY = {
     "gl_session": "shaderworks.gl",
     "explain_shader": "shaderworks.explain",
     "reference": "shaderworks.reference",  # a subpackage: sw.reference.ambient_occlusion
+    "bake_ao": "shaderworks.bake",
 }
 
 

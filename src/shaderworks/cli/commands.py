@@ -11,6 +11,7 @@ from collections.abc import Collection
 from pathlib import Path
 from typing import TYPE_CHECKING, cast
 
+from shaderworks.cli.ao_bake import cmd_ao_bake as cmd_ao_bake  # dispatched by name
 from shaderworks.cli.main import (
     channel_values,
     parse_defines,

@@ -755,6 +755,9 @@ def build_parser() -> argparse.ArgumentParser:
     )
     demo.add_argument("-o", "--output", default="out", help="output folder (default out/)")
     _add_reference_commands(sub)
+    from shaderworks.cli.ao_bake import add_ao_bake_parser  # here: it imports this module
+
+    add_ao_bake_parser(sub)
     return parser
 
 
