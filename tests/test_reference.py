@@ -150,6 +150,13 @@ def test_primary_hits_agree_with_the_gl_gbuffer(gl, gbuffer_project: Path) -> No
     assert (hits.object[~hits.covered] == -1).all()
 
 
+def test_sw_reference_is_reachable_from_the_package() -> None:
+    import shaderworks as sw
+
+    assert sw.reference.ambient_occlusion is ambient_occlusion
+    assert sw.reference.refraction is refraction
+
+
 def test_camera_rays_are_unit_and_run_from_the_top_row_down() -> None:
     camera = Camera(eye=(0.0, 0.0, 3.0), fov_y=60.0, near=0.25)
     origins, directions = camera_rays(camera, (8, 6))
