@@ -173,6 +173,31 @@ def test_camera_rays_are_unit_and_run_from_the_top_row_down() -> None:
     assert right == pytest.approx(1 / 8 * math.tan(math.radians(30)) * 8 / 6, abs=1e-6)
 
 
+def test_without_embree_the_reference_warns_and_casts_with_trimesh(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    import sys
+
+    from shaderworks.reference import scene as scene_module
+
+    monkeypatch.setitem(sys.modules, "trimesh.ray.ray_pyembree", None)  # import fails
+    monkeypatch.setattr(scene_module, "_warned_no_embree", False)
+    objects = [SceneObject(load_mesh("sphere", segments=16))]
+    view = View(tuple(objects), Camera(), (12, 10))
+    try:
+        import rtree  # noqa: F401
+    except ImportError:  # trimesh's own caster needs it: without both, a clear error
+        with pytest.raises(InputError, match="neither embreex nor rtree"):
+            primary_hits(view)
+        return
+    with pytest.warns(RuntimeWarning, match="embreex is not installed"):
+        slow = primary_hits(view)
+    monkeypatch.undo()
+    fast = primary_hits(view)
+    np.testing.assert_array_equal(slow.covered, fast.covered)
+    np.testing.assert_allclose(slow.position[slow.covered], fast.position[fast.covered], atol=1e-9)
+
+
 # -- ambient occlusion -----------------------------------------------------------------------
 
 PLANE = load_mesh("plane")  # [-1, 1]^2 in z = 0, normal +z

@@ -3,10 +3,11 @@
 The reference traces the same triangles the GL passes draw: each :class:`SceneObject` is
 a :class:`~shaderworks.scene.mesh.Mesh` and the model-to-world matrix its pass gets, and a
 :class:`View` adds the camera and the viewport size. Rays are cast in NumPy batches through
-trimesh's ray module (Embree's BVH through ``embreex`` when installed, trimesh's own caster
-with a one-time warning otherwise); the caster only says *which* triangle a ray meets
-first, and the hit itself (distance, barycentrics, position) is recomputed here in float64
-against that triangle, so positions do not carry Embree's float32 rounding.
+trimesh's ray module (Embree's BVH through ``embreex`` when installed, trimesh's own caster,
+which needs ``rtree``, with a one-time warning otherwise); the caster only says *which*
+triangle a ray meets first, and the hit itself (distance, barycentrics, position) is
+recomputed here in float64 against that triangle, so positions do not carry Embree's
+float32 rounding.
 """
 
 from __future__ import annotations
@@ -274,6 +275,14 @@ def _make_caster(positions: np.ndarray, triangles: np.ndarray) -> Any:
 
         return RayMeshIntersector(mesh)
     except ImportError:
+        try:
+            import rtree  # noqa: F401  # trimesh's own caster needs it for its triangle tree
+        except ImportError:
+            raise InputError(
+                "the reference cannot cast rays: neither embreex nor rtree is installed",
+                hint="pip install 'shaderworks[reference]' (embreex, Embree's BVH); or rtree "
+                "for trimesh's own, slower caster",
+            ) from None
         if not _warned_no_embree:
             _warned_no_embree = True
             warnings.warn(
