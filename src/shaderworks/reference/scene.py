@@ -275,9 +275,9 @@ def _make_caster(positions: np.ndarray, triangles: np.ndarray) -> Any:
 
         return RayMeshIntersector(mesh)
     except ImportError:
-        try:
-            import rtree  # noqa: F401  # trimesh's own caster needs it for its triangle tree
-        except ImportError:
+        import importlib.util
+
+        if importlib.util.find_spec("rtree") is None:  # trimesh's own caster's triangle tree
             raise InputError(
                 "the reference cannot cast rays: neither embreex nor rtree is installed",
                 hint="pip install 'shaderworks[reference]' (embreex, Embree's BVH); or rtree "
