@@ -272,8 +272,10 @@ def ambient_occlusion(
 
     ``normals``: ``"interpolated"`` (the vertex normals a G-buffer holds, default) or
     ``"geometric"`` (the triangles' own) for the hemisphere; either is turned to face the
-    camera, as a surface is only ever seen from the side it is lit from. ``hits`` reuses
-    :func:`primary_hits` of the same view.
+    camera, as a surface is only ever seen from the side it is lit from. On a coarse mesh
+    interpolated normals tilt the hemisphere below the facets, whose neighbours then occlude
+    grazing rays a little (a 16-segment sphere: A 0.996 on average instead of 1; 64
+    segments: 0.99999). ``hits`` reuses :func:`primary_hits` of the same view.
     """
     if normals not in ("interpolated", "geometric"):
         raise InputError(
