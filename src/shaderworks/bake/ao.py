@@ -235,7 +235,7 @@ def _frame(d: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def inside_points(mesh: Mesh, inward: float) -> np.ndarray:
     """Each vertex moved towards the centroid of its own triangles by ``inward`` (at most
-    half-way), float64 (N, 3).
+    half-way), along its tangent plane, float64 (N, 3).
 
     The bake tests vertices there: one on a concave crease (the floor of a well) then sees
     the wall next to it as a separate layer instead of a surface through itself, which the
@@ -251,6 +251,9 @@ def inside_points(mesh: Mesh, inward: float) -> np.ndarray:
         np.add.at(uses, triangles[:, corner], 1.0)
     target = np.where(uses[:, None] > 0, summed / np.maximum(uses, 1.0)[:, None], positions)
     shift = target - positions
+    # only along the surface: around a smooth vertex the centroids' mean lies *below* it
+    normals = mesh.normals.astype(np.float64)
+    shift -= np.sum(shift * normals, axis=1, keepdims=True) * normals
     length = np.linalg.norm(shift, axis=1, keepdims=True)
     step = np.minimum(inward, 0.5 * length)
     return positions + np.where(length > 1e-30, shift / np.maximum(length, 1e-30) * step, 0.0)

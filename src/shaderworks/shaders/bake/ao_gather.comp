@@ -45,7 +45,8 @@ void main()
     // The normal offset (a texel) keeps the point's own plane below it anywhere in its
     // texel, so a constant bias is enough (a slope bias would hide real creases).
     float low = height + u_bias;
-    float high = height + u_radius;
+    // R is measured from the surface point itself, not from the lifted one
+    float high = dot(points[i].xyz - u_center, u_dir) + u_radius;
     bool hit = false;
     for (uint k = 0u; k < used; ++k) {
         float h = heights[index * uint(u_layers) + k];
