@@ -884,9 +884,12 @@ class Runner:
     def tool_argv(self, job: Job) -> list[str]:
         argv = ["render", "--fragment", str(job.path)]
         argv += ["--size", f"{SIZE[0]}x{SIZE[1]}", "--time", repr(TIME)]
-        names = "iChannel" if job.shadertoy_main else "u_tex"
+        # the flags a user of each tool types: glslViewer's image arguments are --texture
+        # (u_tex0, u_tex1, ...), Shadertoy's channels --channel<n>
         for i, image in enumerate(job.inputs.images):
-            argv += ["--set", f"{names}{i}={image}"]
+            argv += (
+                [f"--channel{i}", str(image)] if job.shadertoy_main else ["--texture", str(image)]
+            )
         for name, image in job.inputs.named.items():
             argv += ["--set", f"{name}={image}"]
         for name, value in self._pins.items():
