@@ -6,8 +6,8 @@ the same view and R (``shaderworks.reference.ambient_occlusion``: cosine-weighte
 256 per pixel by default; cached under the output folder), then every method's mean
 absolute error (and mean signed error, the bias) over the pixels both cover, for 8, 16, 32
 and 64 samples, and the milliseconds per frame of each method at 1280x720 on the first
-scene (the G-buffer frame alone subtracted; the first frames of each program warm the JIT
-up first). Methods: the lecture's method 1 (slide 54), the tutorial SSAO (LearnOpenGL's
+scene (the fastest of 7 frames after 2 that warm the JIT up, the G-buffer frame alone
+subtracted). Methods: the lecture's method 1 (slide 54), the tutorial SSAO (LearnOpenGL's
 algorithm: the baseline to beat), a GTAO-style horizon method and, when
 ``benchmarks/ssao_experiment.py`` is there, method 2 (slide 55) plain and with its best
 one-G-buffer options.
@@ -145,7 +145,8 @@ def measure(runner: ProjectRunner, ref: np.ndarray) -> tuple[float, float, np.nd
 
 
 def frame_ms(runner: ProjectRunner, *, warmup: int = 2, repeats: int = 7) -> float:
-    """Median milliseconds of one frame (every pass, GL finished), after ``warmup`` frames."""
+    """Milliseconds of one frame (every pass, GL finished): the fastest of ``repeats`` after
+    ``warmup`` frames, the least disturbed by other work on a shared machine."""
     from shaderworks.gl.context import get_context
 
     ctx = get_context()
@@ -158,7 +159,7 @@ def frame_ms(runner: ProjectRunner, *, warmup: int = 2, repeats: int = 7) -> flo
         runner.run_frame(0)
         ctx.finish()
         times.append((time.perf_counter() - start) * 1000.0)
-    return statistics.median(times)
+    return min(times)
 
 
 def gbuffer_ms(scene: str, size: tuple[int, int]) -> float:
@@ -303,7 +304,7 @@ def main(argv: list[str] | None = None) -> int:
             f"G-buffer alone {base:.1f} ms (subtracted)"
         )
 
-    header = f"{'method':14s} {'N':>3s} " + " ".join(
+    header = f"{'method':16s} {'N':>3s} " + " ".join(
         f"{s + ' MAE':>11s} {'bias':>7s}" for s in scenes
     )
     header += f" {'mean MAE':>9s} {'ms':>7s}"
@@ -317,7 +318,7 @@ def main(argv: list[str] | None = None) -> int:
             mean = statistics.fmean(mae[method.name][s][str(n)] for s in scenes)
             t = ms[method.name].get(str(n))
             print(
-                f"{method.name:14s} {n:3d} {cells} {mean:9.4f} "
+                f"{method.name:16s} {n:3d} {cells} {mean:9.4f} "
                 + (f"{t:7.1f}" if t is not None else f"{'-':>7s}")
             )
 
