@@ -110,16 +110,16 @@ def _square_form_factor(side: float, height: float) -> float:
 def test_a_vertex_at_the_bottom_of_a_well_sees_only_the_opening() -> None:
     mesh = well_block(subdivisions=6, depth=0.75)
     floor_centre = np.flatnonzero(
-        np.all(np.isclose(mesh.positions, [-0.25, -0.75, 0.75]), axis=1)
+        np.all(np.isclose(mesh.positions, [0.0, -0.75, 0.0]), axis=1)
         & np.isclose(mesh.normals[:, 1], 1.0)
     )
     assert len(floor_centre) == 1
     top = np.flatnonzero(np.isclose(mesh.positions[:, 1], 0.0) & np.isclose(mesh.normals[:, 1], 1))
     far = bake_ao(mesh, radius=10.0, directions=512)
-    expected = _square_form_factor(0.5, 0.75)  # about 0.123
+    expected = _square_form_factor(0.4, 0.75)  # about 0.083
     assert float(far.accessibility[floor_centre[0]]) == pytest.approx(expected, abs=0.03)
-    # the walls are 0.25 away: a shorter feeler does not reach them
-    near = bake_ao(mesh, radius=0.2, directions=64)
+    # the walls are 0.2 away: a shorter feeler does not reach them
+    near = bake_ao(mesh, radius=0.15, directions=64)
     assert float(near.accessibility[floor_centre[0]]) == 1.0
     # nothing rises above the top face
     np.testing.assert_array_equal(far.accessibility[top], 1.0)

@@ -7,9 +7,13 @@ import numpy as np
 from shaderworks.errors import check_whole
 from shaderworks.scene.mesh import Mesh
 
-# Cells of the 4x4 top grid that are wells (row, column): an L, a pair and a lone one, so
-# wells have neighbours on some sides and open top on others.
-_WELLS = ((0, 0), (1, 0), (1, 1), (0, 3), (2, 3), (3, 3), (3, 1))
+# The top is a 5 x 5 grid of 0.4 cells inside a 0.25 rim; wells sit in every other cell
+# (row, column), so no two share a wall or an edge and no wall lies on the block's sides:
+# the surface has no coplanar faces of opposite orientation (they would z-fight).
+_GRID = 5
+_CELL = 0.4
+_RIM = 0.25
+_WELLS = tuple((r, c) for r in range(0, _GRID, 2) for c in range(0, _GRID, 2))
 
 
 def _rectangle(
@@ -29,34 +33,42 @@ def _rectangle(
 
 
 def well_block(subdivisions: int = 6, depth: float = 0.75) -> Mesh:
-    """A 2 x 1.25 x 2 block (top at y = 0) whose 4 x 4 top grid has seven square wells
-    ``depth`` deep: concave creases, corners and narrow shafts, flat-shaded (split vertices
-    per face), each face a ``subdivisions`` grid so most vertices are inside a face."""
+    """A 2.5 x 1.25 x 2.5 block (top at y = 0, centred on the y axis) with nine square
+    wells 0.4 wide and ``depth`` deep in a 5 x 5 grid: concave creases and corners and
+    narrow shafts. Flat-shaded (split vertices per face); each face a ``subdivisions`` grid
+    so that most vertices lie inside a face. Well (row, column) has its floor centre at
+    ``x = -0.8 + 0.4 column``, ``z = -0.8 + 0.4 row``, ``y = -depth``."""
     k = check_whole(subdivisions, "subdivisions", minimum=1)
     x, y, z = np.eye(3)
-    cell = 0.5
+    half = _GRID * _CELL / 2
+    outer = half + _RIM
     height = 1.25
     parts: list[tuple[np.ndarray, np.ndarray, np.ndarray]] = []
-    for row in range(4):
-        for col in range(4):
-            x0, z0 = -1.0 + col * cell, -1.0 + row * cell
-            corner = np.array([x0, 0.0, z0])
+    for row in range(_GRID):
+        for col in range(_GRID):
+            corner = np.array([-half + col * _CELL, 0.0, -half + row * _CELL])
             if (row, col) not in _WELLS:
-                parts.append(_rectangle(corner, cell * z, cell * x, k))  # up: z x x = +y
+                parts.append(_rectangle(corner, _CELL * z, _CELL * x, k))  # z x x = +y
                 continue
             floor = corner - depth * y
-            parts.append(_rectangle(floor, cell * z, cell * x, k))
+            parts.append(_rectangle(floor, _CELL * z, _CELL * x, k))
             # walls face into the well
-            parts.append(_rectangle(floor, depth * y, cell * z, k))  # x = x0, normal +x
-            parts.append(_rectangle(floor + cell * x, cell * z, depth * y, k))  # -x
-            parts.append(_rectangle(floor, cell * x, depth * y, k))  # z = z0, normal +z
-            parts.append(_rectangle(floor + cell * z, depth * y, cell * x, k))  # -z
-    base = np.array([-1.0, -height, -1.0])
-    parts.append(_rectangle(base, 2 * x, 2 * z, 2 * k))  # bottom, -y
-    parts.append(_rectangle(base, 2 * z, height * y, 2 * k))  # x = -1, normal -x
-    parts.append(_rectangle(base + 2 * x, height * y, 2 * z, 2 * k))  # x = +1, +x
-    parts.append(_rectangle(base, height * y, 2 * x, 2 * k))  # z = -1, -z
-    parts.append(_rectangle(base + 2 * z, 2 * x, height * y, 2 * k))  # z = +1, +z
+            parts.append(_rectangle(floor, depth * y, _CELL * z, k))  # x = x0, normal +x
+            parts.append(_rectangle(floor + _CELL * x, _CELL * z, depth * y, k))  # -x
+            parts.append(_rectangle(floor, _CELL * x, depth * y, k))  # z = z0, normal +z
+            parts.append(_rectangle(floor + _CELL * z, depth * y, _CELL * x, k))  # -z
+    # the rim around the grid, facing up: strips along the back and front, then the sides
+    parts.append(_rectangle(np.array([-outer, 0.0, -outer]), _RIM * z, 2 * outer * x, k))
+    parts.append(_rectangle(np.array([-outer, 0.0, half]), _RIM * z, 2 * outer * x, k))
+    parts.append(_rectangle(np.array([-outer, 0.0, -half]), 2 * half * z, _RIM * x, k))
+    parts.append(_rectangle(np.array([half, 0.0, -half]), 2 * half * z, _RIM * x, k))
+    base = np.array([-outer, -height, -outer])
+    side = 2 * outer
+    parts.append(_rectangle(base, side * x, side * z, 2 * k))  # bottom, -y
+    parts.append(_rectangle(base, side * z, height * y, 2 * k))  # x = -outer, normal -x
+    parts.append(_rectangle(base + side * x, height * y, side * z, 2 * k))  # +x
+    parts.append(_rectangle(base, height * y, side * x, 2 * k))  # z = -outer, -z
+    parts.append(_rectangle(base + side * z, side * x, height * y, 2 * k))  # +z
     offsets = np.cumsum([0] + [len(p[0]) for p in parts[:-1]])
     positions = np.concatenate([p[0] for p in parts])
     normals = np.concatenate([p[1] for p in parts])
