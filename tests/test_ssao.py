@@ -116,3 +116,18 @@ def test_radius_must_be_positive(radius: float) -> None:
 def test_benchmark_refuses_a_bad_radius(capsys: pytest.CaptureFixture[str]) -> None:
     assert ao_quality.main(["--radius", "0", "--no-timing"]) == 2
     assert "--radius must be a positive" in capsys.readouterr().err
+
+
+def test_horizon_integral_is_one_where_open(reference: np.ndarray, gl) -> None:
+    """The closed-form arc integral gives 1 on open surfaces, however tilted to the view."""
+    runner, _ = _run("horizon", SAMPLES=16)
+    raw = ao_common.read_ao(runner, "ao.ao")  # type: ignore[arg-type]
+    normal = np.asarray(runner.read("gbuffer.normal"))[..., :3]  # type: ignore[attr-defined]
+    position = np.asarray(runner.read("gbuffer.position"))[..., :3]  # type: ignore[attr-defined]
+    view = -position / np.maximum(np.linalg.norm(position, axis=-1, keepdims=True), 1e-9)
+    facing = np.abs(np.einsum("ijk,ijk->ij", normal, view))
+    open_ = np.isfinite(reference) & (np.nan_to_num(reference) > 0.999)
+    assert open_.sum() > 500
+    # the floor and walls meet the view at many angles; all of them read open
+    assert facing[open_].min() < 0.5 < facing[open_].max()
+    assert np.abs(raw[open_] - 1.0).mean() < 0.01
