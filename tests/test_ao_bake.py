@@ -80,20 +80,42 @@ def test_a_convex_mesh_is_open_everywhere() -> None:
 
 def test_the_feeler_length_limits_occlusion_to_the_nearest_layer() -> None:
     """Under a plate at h = 0.3 (a second at 1.0): A = 1 for R < h, (h / R)^2 for R above
-    it while the far plate is out of reach, less again once it is in reach."""
+    it while the far plate is out of reach (a depth map from outside would see only that
+    one, and call the point open)."""
     mesh, centre = _plates((0.3, 1.0))
     values = {}
     for radius in (0.2, 0.5, 0.8):
-        baked = bake_ao(mesh, radius=radius, directions=1024, resolution=256)
+        baked = bake_ao(mesh, radius=radius, directions=128)
         values[radius] = float(baked.accessibility[centre])
     assert values[0.2] == 1.0
-    # sampling error of 1024 directions (~512 above the point) is about 0.02
-    assert values[0.5] == pytest.approx((0.3 / 0.5) ** 2, abs=0.04)
-    assert values[0.8] == pytest.approx((0.3 / 0.8) ** 2, abs=0.04)
+    # the bake against the exact answer for its own 128 directions (one within a texel of
+    # the cone's edge may flip: 0.02), and that answer against the closed form
+    for radius in (0.5, 0.8):
+        assert values[radius] == pytest.approx(_under_plate(0.3, radius, 128), abs=0.03)
+        assert _under_plate(0.3, radius, 1024) == pytest.approx((0.3 / radius) ** 2, abs=0.01)
     # only the near plate matters: the same with the far plate taken away
     near_only, _ = _plates((0.3,))
-    alone = bake_ao(near_only, radius=0.5, directions=1024, resolution=256)
+    alone = bake_ao(near_only, radius=0.5, directions=128)
     assert float(alone.accessibility[centre]) == pytest.approx(values[0.5], abs=0.02)
+
+
+def _under_plate(height: float, radius: float, directions: int, seed: int = 0) -> float:
+    """The bake's estimator, exactly, for a point under an endless plate: the directions
+    d of the bake, weight max(0, d.y), open unless the plate is within R (d.y >= h / R)."""
+    d = sphere_directions(directions, seed)
+    weight = np.maximum(d[:, 1], 0.0)
+    return float((weight * (d[:, 1] < height / radius)).sum() / weight.sum())
+
+
+def test_more_layers_than_slots_bake_again_with_room_for_all() -> None:
+    """Twenty plates (41 layers with the ground, the first guess holds 16): a texel that
+    lost layers would lose the nearest plate at random; the bake notices and redoes it."""
+    mesh, centre = _plates(tuple(0.3 + 0.05 * i for i in range(20)))
+    steps: list[tuple[int, int]] = []
+    baked = bake_ao(mesh, radius=0.5, directions=128, progress=lambda *a: steps.append(a))
+    assert steps[-1] == (256, 256)  # two rounds of 128 directions
+    expected = _under_plate(0.3, 0.5, 128)
+    assert float(baked.accessibility[centre]) == pytest.approx(expected, abs=0.03)
 
 
 def _square_form_factor(side: float, height: float) -> float:

@@ -128,8 +128,12 @@ def accumulate_visibility(
 
         fbo.use()
         ctx.viewport = (0, 0, size, size)
-        ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE | moderngl.BLEND)
-        fbo.color_mask = (False, False, False, False)
+        ctx.disable(moderngl.DEPTH_TEST | moderngl.CULL_FACE)
+        # Blending on: llvmpipe drops the triangles binned earlier in a 64x64 tile when an
+        # "opaque" one covers it whole, side effects (our storage writes) or not; a blended
+        # triangle never counts as opaque. The colour itself is never read.
+        ctx.enable(moderngl.BLEND)
+        ctx.blend_func = (moderngl.ONE, moderngl.ONE)
         for view in views:
             counts.clear()
             for program in (draw, gather):
@@ -147,6 +151,7 @@ def accumulate_visibility(
             ctx.memory_barrier()
             if step is not None:
                 step()
+        ctx.disable(moderngl.BLEND)
         result = np.frombuffer(sums.read(), np.float32).reshape(-1, 2)[:count]
         most = int(np.frombuffer(overflow.read(), np.uint32)[0])
         return result[:, 0].copy(), result[:, 1].copy(), most
