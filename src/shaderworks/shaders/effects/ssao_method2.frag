@@ -42,7 +42,9 @@ uniform sampler2D gNormal;
 uniform sampler2D gBackPosition;
 uniform sampler2D gBackNormal;
 #endif
-uniform mat4 ProjectionMatrix;
+// the camera's projection alone: ProjectionMatrix would include the view here (a pass
+// that does not use CameraMatrix gets the lecture's world-to-clip ProjectionMatrix)
+uniform mat4 projection;
 uniform float Radius;      // @ui min=0.01 max=4 step=0.01 default=0.5 label="R (neighbourhood)"
 uniform float diskRadius;  // @ui min=0.001 max=1 step=0.001 default=0.12 label="disk radius r_i"
 uniform float diskScale;   // @ui min=0.1 max=4 step=0.05 default=1 label="footprint scale"
@@ -71,7 +73,7 @@ void main()
     vec3 p = receiver.xyz;
     vec3 n = normalize(texelFetch(gNormal, pixel, 0).xyz);
     // R at p's depth, in pixels (x and y differ when pixels are not square in clip space)
-    vec2 screenRadius = 0.5 * Radius * vec2(ProjectionMatrix[0][0], ProjectionMatrix[1][1])
+    vec2 screenRadius = 0.5 * Radius * vec2(projection[0][0], projection[1][1])
                         * vec2(size) / max(-p.z, 1e-6);
     float rotation = 6.2831853 * (float((pixel.x & 3) * 4 + (pixel.y & 3)) + 0.5) / 16.0;
 #if ACCUMULATE == 1
