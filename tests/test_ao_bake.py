@@ -235,7 +235,7 @@ def test_cli_bakes_saves_and_the_mesh_loads_back(
     np.testing.assert_allclose(loaded.colors[:, 0], expected.accessibility, atol=0.5 / 255 + 1e-6)
     np.testing.assert_allclose(loaded.colors[:, 3], 1.0)
     np.testing.assert_allclose(loaded.normals, expected.mesh.normals, atol=1e-6)
-    lightmap = tmp_path / "baked_ao.png"
+    lightmap = tmp_path / "baked_lightmap.png"
     from PIL import Image
 
     assert Image.open(lightmap).size == (64, 64)

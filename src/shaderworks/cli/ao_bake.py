@@ -52,7 +52,7 @@ def add_ao_bake_parser(sub: Any) -> None:  # Any: argparse's private subparsers 
     bake.add_argument(
         "--lightmap-output",
         metavar="PATH",
-        help="where the light map goes (.png, .exr or .npy; default: next to -o, NAME_ao.png)",
+        help="where the light map goes (.png, .exr or .npy; default: next to -o, NAME_lightmap.png)",
     )
     bake.add_argument("--seed", type=bounded_int("--seed", 0, 2**32 - 1), default=0, help="seed")
     bake.add_argument("-o", "--output", default="out/baked.ply", help="baked mesh, .ply or .glb")
@@ -71,7 +71,7 @@ def cmd_ao_bake(args: argparse.Namespace) -> int:
     lightmap_output = None
     if args.lightmap is not None:
         lightmap_output = check_lightmap_path(
-            args.lightmap_output or output.with_name(output.stem + "_ao.png")
+            args.lightmap_output or output.with_name(output.stem + "_lightmap.png")
         )
     elif args.lightmap_output is not None:
         raise InputError(
