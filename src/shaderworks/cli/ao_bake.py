@@ -52,7 +52,8 @@ def add_ao_bake_parser(sub: Any) -> None:  # Any: argparse's private subparsers 
     bake.add_argument(
         "--lightmap-output",
         metavar="PATH",
-        help="where the light map goes (.png, .exr or .npy; default: next to -o, NAME_lightmap.png)",
+        help="where the light map goes (.png, .exr or .npy; default: next to -o, "
+        "NAME_lightmap.png)",
     )
     bake.add_argument("--seed", type=bounded_int("--seed", 0, 2**32 - 1), default=0, help="seed")
     bake.add_argument("-o", "--output", default="out/baked.ply", help="baked mesh, .ply or .glb")
