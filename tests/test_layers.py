@@ -10,7 +10,7 @@ layers, bottom up::
     reference/                  the ray-traced truth: no GL either (may use the three above)
     gl/                         the one layer that imports moderngl
     noise/  rng/                reach the GL layer directly, never the API
-    api, project/, preview, gallery, gui, cli/   the top
+    api, explain, bake/, project/, preview, gallery, gui, cli/   the top
 
 ``import shaderworks`` (or ``from shaderworks import render``) counts as the API: the package
 re-exports it.
@@ -28,7 +28,7 @@ import pytest
 PACKAGE = Path(__file__).resolve().parents[1] / "src" / "shaderworks"
 
 # Targets named by their first component below shaderworks; "" is the package itself.
-_ABOVE_GL = {"api", "explain", "project", "cli", "preview", "gallery", "gui", ""}
+_ABOVE_GL = {"api", "explain", "bake", "project", "cli", "preview", "gallery", "gui", ""}
 _ABOVE_SCENE = _ABOVE_GL | {"gl", "noise", "rng", "reference"}
 FORBIDDEN: dict[str, set[str]] = {
     "glsl": _ABOVE_SCENE,
