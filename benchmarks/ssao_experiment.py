@@ -40,6 +40,7 @@ import ao_common  # noqa: E402
 from shaderworks.errors import InputError, ShaderworksError  # noqa: E402
 from shaderworks.project.runner import ProjectRunner  # noqa: E402
 from shaderworks.project.schema import InputRef  # noqa: E402
+from shaderworks.reference.scene import check_radius  # noqa: E402
 
 ROOT = HERE.parent
 METHOD = ROOT / "src" / "shaderworks" / "examples" / "ssao-method-2"
@@ -92,20 +93,6 @@ VARIANTS: tuple[Variant, ...] = (
 BY_NAME = {v.name: v for v in VARIANTS}
 
 
-def check_radius(radius: float) -> float:
-    """R as a positive finite number, or :class:`InputError` repeating the value."""
-    try:
-        value = float(radius)
-    except (TypeError, ValueError):
-        raise InputError(f"R must be a number, got {radius!r}") from None
-    if not (value > 0.0 and math.isfinite(value)):
-        raise InputError(
-            f"R (the neighbourhood radius) must be a positive finite distance, got {radius!r}",
-            hint="R in world units, e.g. 0.5",
-        )
-    return value
-
-
 def method2_runner(
     scene: str,
     size: tuple[int, int],
@@ -124,7 +111,7 @@ def method2_runner(
     Raises:
         InputError: R <= 0 (or not finite), fewer than 1 sample, an unknown scene.
     """
-    radius = check_radius(radius)
+    radius = check_radius(radius, "R (the neighbourhood radius)")
     if int(samples) < 1:
         raise InputError(f"samples must be at least 1, got {samples!r}", hint="e.g. 16")
     all_defines: dict[str, int] = {"SAMPLES": int(samples), **(defines or {})}
@@ -232,7 +219,7 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--quick", action="store_true", help="knot only, 16 samples, 160x90")
     args = parser.parse_args(argv)
     try:
-        scale = check_radius(args.radius_scale)
+        scale = check_radius(args.radius_scale, "--radius-scale")
         scenes = ["knot"] if args.quick else args.scenes.split(",")
         for name in scenes:
             ao_common.scene_folder(name)

@@ -30,6 +30,7 @@ from pathlib import Path
 import numpy as np
 
 from shaderworks.errors import InputError, MeshError, check_whole
+from shaderworks.reference.scene import check_radius
 from shaderworks.scene.mesh import Mesh, load_mesh
 
 #: Side of the per-direction layer map, in texels (the bake's spatial resolution).
@@ -98,20 +99,6 @@ def _random_rotation(seed: int) -> np.ndarray:
             [2 * (x * z - w * y), 2 * (y * z + w * x), 1 - 2 * (x * x + y * y)],
         ]
     )
-
-
-def check_radius(radius: object) -> float:
-    """A positive finite feeler length, or :class:`InputError` repeating the value."""
-    try:
-        value = float(radius)  # type: ignore[arg-type]
-    except (TypeError, ValueError):
-        raise InputError(f"radius must be a number, got {radius!r}") from None
-    if not (value > 0.0 and math.isfinite(value)):
-        raise InputError(
-            f"radius must be a positive finite distance, got {radius!r}",
-            hint="the feeler length R in the mesh's units, e.g. a quarter of its size",
-        )
-    return value
 
 
 def bake_ao(
