@@ -32,6 +32,7 @@ from shaderworks.io.images import (
     load_texture_image,
     load_texture_volume,
 )
+from shaderworks.scene.cubemap import face_directions
 from shaderworks.uniform_values import SamplerOptions, split_sampler_value
 from shaderworks.vocabulary import CUBE_FACES, TEXTURE_WRAPS, TextureFilter
 
@@ -252,16 +253,7 @@ def cube_faces_from_equirect(panorama: np.ndarray, size: int | None = None) -> l
     size = size or max(8, height // 2)
     t = (np.arange(size) + 0.5) / size * 2.0 - 1.0
     sc, tc = np.meshgrid(t, t)  # tc grows downwards (row 0 at the top)
-    one = np.ones_like(sc)
-    # Directions for each face per the GL cube-map face orientation table.
-    directions = [
-        (one, -tc, -sc),
-        (-one, -tc, sc),
-        (sc, one, tc),
-        (sc, -one, -tc),
-        (sc, -tc, one),
-        (-sc, -tc, -one),
-    ]
+    directions = face_directions(sc, tc)  # GL's cube-map face orientation table
     faces = []
     for x, y, z in directions:
         norm = np.sqrt(x * x + y * y + z * z)

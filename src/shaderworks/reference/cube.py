@@ -28,6 +28,8 @@ from typing import Any
 
 import numpy as np
 
+from shaderworks.scene.cubemap import face_directions
+
 from ..errors import InputError
 
 _FILTERS = ("linear", "nearest")
@@ -70,17 +72,8 @@ def face_coordinates(directions: Any) -> tuple[np.ndarray, np.ndarray, np.ndarra
 
 def _direction_of(face: np.ndarray, sc: np.ndarray, tc: np.ndarray) -> np.ndarray:
     """Inverse of the table: a direction (N, 3) for face coordinates sc, tc (ma = 1)."""
-    one = np.ones_like(sc)
-    table = [
-        (one, -tc, -sc),
-        (-one, -tc, sc),
-        (sc, one, tc),
-        (sc, -one, -tc),
-        (sc, -tc, one),
-        (-sc, -tc, -one),
-    ]
     out = np.empty((len(face), 3))
-    for k, (a, b, c) in enumerate(table):
+    for k, (a, b, c) in enumerate(face_directions(sc, tc)):
         pick = face == k
         out[pick] = np.stack([a[pick], b[pick], c[pick]], axis=1)
     return out
