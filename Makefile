@@ -12,7 +12,7 @@ system:
 $(STAMP): pyproject.toml | system
 	@test -x $(PY) || python3 -m venv $(VENV)
 	@$(PY) -m pip install -q --upgrade pip >/dev/null
-	@$(PY) -m pip install -q -e '.[dev,reference]'
+	@$(PY) -m pip install -q -e '.[dev,reference,cpu]'
 	@touch $(STAMP)
 
 venv: $(STAMP)

@@ -10,7 +10,7 @@ import numpy as np
 
 from shaderworks.errors import InputError, OptionError, did_you_mean
 
-BACKENDS = ("numpy", "gl")
+BACKENDS = ("numpy", "gl", "cpu")
 # kind -> (module, NumPy function name, extra options fixed for that kind)
 _KINDS: dict[str, tuple[str, str, dict[str, Any]]] = {
     "value": ("value_noise", "value_noise", {}),
@@ -30,7 +30,7 @@ TILEABLE_KINDS = ("perlin", "simplex", "fbm", "turbulence", "ridged")
 
 def _check_backend(backend: str) -> None:
     if backend not in BACKENDS:
-        hint = did_you_mean(str(backend), BACKENDS) or "backends: numpy, gl"
+        hint = did_you_mean(str(backend), BACKENDS) or "backends: " + ", ".join(BACKENDS)
         raise InputError(f"unknown backend {backend!r}", place="backend", hint=hint)
 
 
@@ -146,6 +146,10 @@ def _evaluate(kind: str, axes: Sequence[Any], backend: str, options: dict[str, A
     coords = _points(axes)
     if backend == "numpy":
         return function(*coords, **options)
+    if backend == "cpu":
+        from shaderworks.noise.cpu import evaluate as evaluate_cpu
+
+        return evaluate_cpu(kind, coords, function, options)
     from shaderworks.noise.gl_backend import evaluate_call
 
     arrays = np.broadcast_arrays(*(np.asarray(a, dtype=np.float32) for a in coords))
