@@ -52,6 +52,13 @@ CASES = [
         files={"s.frag": TEX_FRAG, "t.png": PNG},
     ),
     Case(
+        "option-without-its-value",
+        "cli",
+        [*RENDER, "--set", "tex=t.png:wrap"],
+        r"sampler option 'wrap' in 't\.png:wrap' needs a value: wrap=repeat\|clamp\|mirror",
+        files={"s.frag": TEX_FRAG, "t.png": PNG},
+    ),
+    Case(
         "option-bad-wrap",
         "cli",
         [*RENDER, "--set", "tex=t.png:wrap=repaet"],

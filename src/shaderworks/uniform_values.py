@@ -332,8 +332,15 @@ def _option_error(word: str, text: str, place: str | None) -> UniformError:
             place=place,
             hint="separate the options by single commas, e.g. tex.png:wrap=clamp,mipmap",
         )
-    hint = did_you_mean(word, known)
     listed = "; ".join(f"{k}={'|'.join(v)}" for k, v in SAMPLER_OPTION_VALUES.items())
+    if word in SAMPLER_OPTION_VALUES and word not in _SAMPLER_WORDS:
+        values = "|".join(SAMPLER_OPTION_VALUES[word])
+        return UniformError(
+            f"sampler option {word!r} in {text!r} needs a value: {word}={values}",
+            place=place,
+            hint=f"write e.g. {word}={SAMPLER_OPTION_VALUES[word][0]}",
+        )
+    hint = did_you_mean(word, known)
     return UniformError(
         f"unknown sampler option {word!r} in {text!r}; accepted: {listed} (or a bare "
         "wrap mode, filter or mipmap)",
