@@ -239,3 +239,18 @@ def test_doctor_and_render_agree_on_texture_sizes(files: Path) -> None:
     with pytest.warns(UserWarning, match=r"uniform u_tex1Resolution never given a value"):
         image = sw.render(fragment=shader, size=(1, 1), uniforms={"u_tex0": chan, "u_tex1": chan})
     np.testing.assert_allclose(image[0, 0], [6, 4, 0, 1])
+
+
+def test_projection_matrix_in_a_fullscreen_pass_warns() -> None:
+    """The lecture's ProjectionMatrix includes the view when CameraMatrix is unused: right for
+    its mesh passes, a trap in a screen-space pass; the warning names the way out."""
+    shader = (
+        "#version 330\nuniform mat4 ProjectionMatrix;\nout vec4 c;\n"
+        "void main() { c = ProjectionMatrix[0]; }\n"
+    )
+    with pytest.warns(UserWarning, match=r"declare uniform mat4 projection"):
+        sw.render(fragment=shader, size=(1, 1))
+    pure = shader.replace("ProjectionMatrix", "projection")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        sw.render(fragment=pure, size=(1, 1))

@@ -377,6 +377,20 @@ def _builtin_plan(compiled: CompiledProgram) -> list[tuple[str, UniformInfo, str
             )
             continue
         plan.append((name, info, fed_type))
+    vertex = compiled.stages.get("vertex")
+    fullscreen = vertex is not None and vertex.name.startswith("<fullscreen")
+    if fullscreen and "ProjectionMatrix" in compiled.uniforms and (
+        "CameraMatrix" not in compiled.uniforms
+    ):
+        # the lecture's rule (world-to-clip when CameraMatrix is unused) is meant for mesh
+        # passes; a screen-space pass projecting camera-space points wants the projection alone
+        warnings.warn(
+            "ProjectionMatrix in this fullscreen pass includes the camera (projection * view: "
+            "the lecture's rule when CameraMatrix is unused); to project camera-space points "
+            "(SSAO, screen-space effects) declare uniform mat4 projection (the projection "
+            "alone), or use CameraMatrix too",
+            stacklevel=4,
+        )
     compiled.builtin_plan = plan
     return plan
 
