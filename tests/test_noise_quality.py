@@ -257,6 +257,8 @@ def test_report_falls_back_to_numpy_without_gl(tmp_path, monkeypatch) -> None:
         raise GLUnavailableError("no EGL here")
 
     monkeypatch.setattr(gl_backend, "evaluate_call_grid", no_gl)
+    # backend="auto" picking GL (as without Numba), which then fails
+    monkeypatch.setattr(api, "choose_backend", lambda: ("gl", "a GL renderer"))
     index = write_noise_report(["simplex"], tmp_path, size=32, progress=False)
     page = index.read_text(encoding="utf-8")
     assert "grids on the numpy backend" in page and "no EGL here" in page

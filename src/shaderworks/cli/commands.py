@@ -496,6 +496,10 @@ def cmd_doctor(args: argparse.Namespace) -> int:
         print(f"{name + ':':<48} {value}")
     geometry = caps.version_code >= 320
     print(f"geometry shaders: {'yes' if geometry else 'no'}; transform feedback: yes")
+    from shaderworks.noise.api import choose_backend
+
+    backend, why = choose_backend()
+    print(f"noise backend (auto): {backend} ({why})")
     return 0
 
 

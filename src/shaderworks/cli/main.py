@@ -519,8 +519,10 @@ def build_parser() -> argparse.ArgumentParser:
 
     doctor = sub.add_parser(
         "doctor",
-        help="show the OpenGL renderer, version and limits; with --shader, what a shader receives",
-        description="Without shaders: the OpenGL renderer, version and limits. With --shader "
+        help="show the OpenGL renderer, version, limits and noise backend; with --shader, "
+        "what a shader receives",
+        description="Without shaders: the OpenGL renderer, version and limits, and the noise "
+        "backend that backend='auto' picks here, with why. With --shader "
         "FILE (or -v/-g/-f): which conventions the shader follows (Shadertoy, glslViewer, "
         "GLSL ES, LearnOpenGL, the lecture's, legacy GLSL) and where every active uniform and "
         "vertex attribute gets its value (fed by shaderworks, --set, @ui default, or nothing: "
@@ -641,7 +643,11 @@ def build_parser() -> argparse.ArgumentParser:
         "--jitter", type=unit_float("--jitter"), default=1.0, help="Worley: 0 regular .. 1 random"
     )
     noise.add_argument(
-        "--backend", type=choice("--backend", ("gl", "numpy")), default="gl", help="gl or numpy"
+        "--backend",
+        type=choice("--backend", ("auto", "gl", "cpu", "numpy")),
+        default="auto",
+        help="auto (default: GL on a hardware driver, else the compiled CPU backend; "
+        "`shaderworks doctor` says which), gl, cpu or numpy",
     )
     noise.add_argument("-o", "--output", default="out/noise.png", help="output .png, .exr or .npy")
 

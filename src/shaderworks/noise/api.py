@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import importlib
 from collections.abc import Sequence
 from typing import Any
@@ -11,6 +12,8 @@ import numpy as np
 from shaderworks.errors import InputError, OptionError, did_you_mean
 
 BACKENDS = ("numpy", "gl", "cpu")
+AUTO = "auto"
+"""The backend name that picks the fastest usable backend here (:func:`choose_backend`)."""
 # kind -> (module, NumPy function name, extra options fixed for that kind)
 _KINDS: dict[str, tuple[str, str, dict[str, Any]]] = {
     "value": ("value_noise", "value_noise", {}),
@@ -28,10 +31,46 @@ TILEABLE_KINDS = ("perlin", "simplex", "fbm", "turbulence", "ridged")
 """Noise kinds with a periodic (seamless) variant."""
 
 
-def _check_backend(backend: str) -> None:
-    if backend not in BACKENDS:
-        hint = did_you_mean(str(backend), BACKENDS) or "backends: " + ", ".join(BACKENDS)
+def _check_backend(backend: str) -> str:
+    """``backend`` checked, with ``"auto"`` resolved to :func:`choose_backend`'s pick."""
+    names = (*BACKENDS, AUTO)
+    if backend not in names:
+        hint = did_you_mean(str(backend), names) or "backends: " + ", ".join(names)
         raise InputError(f"unknown backend {backend!r}", place="backend", hint=hint)
+    return choose_backend()[0] if backend == AUTO else backend
+
+
+@functools.cache
+def choose_backend() -> tuple[str, str]:
+    """(backend, why) that ``backend="auto"`` uses in this process (decided once, cached).
+
+    A hardware GL driver runs the GLSL twins fastest ("gl"); on a software renderer
+    (llvmpipe) or without a GL context the compiled CPU backend wins ("cpu"; it beats
+    llvmpipe several times over on the same cores), and without Numba the GL path on a
+    software renderer still beats the NumPy twins, which are the last resort ("numpy").
+    Asking creates the GL context if none exists yet.
+    """
+    from shaderworks.errors import GLUnavailableError
+    from shaderworks.noise import cpu
+
+    try:
+        from shaderworks.gl.context import capabilities
+
+        caps = capabilities()
+    except GLUnavailableError as exc:
+        gl_reason = f"no OpenGL context ({exc.message})"
+        renderer = None
+        software = True
+    else:
+        renderer, software = caps.renderer, caps.software
+        gl_reason = f"{renderer} is a software renderer"
+    if renderer is not None and not software:
+        return "gl", f"hardware OpenGL renderer ({renderer})"
+    if cpu.available():
+        return "cpu", f"{gl_reason}; Numba is installed"
+    if renderer is not None:
+        return "gl", f"{gl_reason}, but Numba is not installed and GL still beats NumPy"
+    return "numpy", f"{gl_reason} and Numba is not installed (pip install 'shaderworks[cpu]')"
 
 
 def _kind(kind: str) -> tuple[Any, Any, dict[str, Any]]:
@@ -138,7 +177,7 @@ def _check_options(kind: str, function: Any, options: dict[str, Any], public: st
 
 
 def _evaluate(kind: str, axes: Sequence[Any], backend: str, options: dict[str, Any]) -> Any:
-    _check_backend(backend)
+    backend = _check_backend(backend)
     module, function, fixed = _kind(kind)
     _check_options(kind, function, options, kind)
     if "seed" in options:
@@ -315,7 +354,7 @@ def grid(
     scale: float | Sequence[float] = 8.0,
     offset: float | Sequence[float] = 0.0,
     tile: bool = False,
-    backend: str = "gl",
+    backend: str = AUTO,
     **options: Any,
 ) -> np.ndarray:
     """``kind`` noise on a regular (H, W) or (D, H, W) grid spanning ``scale`` lattice units.
@@ -323,8 +362,10 @@ def grid(
     Sample (k, i, j) lies at ``offset + (j, i, k) * scale / (W, H, D)``. ``tile=True`` makes
     the result seamless (the period is ``scale``, which must then be whole numbers; perlin and
     simplex only). The GL backend computes the coordinates in the shader: nothing is uploaded.
+    ``backend="auto"`` (the default) takes :func:`choose_backend`'s pick: GL on a hardware
+    driver, the compiled CPU backend on a software renderer or without GL.
     """
-    _check_backend(backend)
+    backend = _check_backend(backend)
     module, function, fixed = _kind(kind)
     _check_options(kind, function, options, "grid")
     try:
@@ -368,4 +409,8 @@ def grid(
         offsets[i] + np.arange(sizes[i], dtype=np.float32) * np.float32(step[i]) for i in range(d)
     ]
     mesh = np.meshgrid(*axes[::-1], indexing="ij")[::-1]  # back to x, y[, z] order
+    if backend == "cpu":
+        from shaderworks.noise.cpu import evaluate as evaluate_cpu
+
+        return evaluate_cpu(kind, list(mesh), function, options)
     return function(*mesh, **options)

@@ -8,9 +8,11 @@ the float32 precision sweep and, for fBm, the amplitude of every octave. The mea
 from :mod:`shaderworks.noise.quality`; a table marks each against the bound documented in
 :data:`BOUNDS` (pass / fail, or "info" where there is no contract to check).
 
-Grids use the GL backend where the kind has a GLSL twin (and a context can be made), NumPy
-otherwise; cuts, lattice values and the precision sweep use NumPy (the same float32
-arithmetic as the GLSL, and the GL-NumPy agreement is checked on a grid).
+Grids use the backend ``backend="auto"`` picks (GL on a hardware driver, the compiled CPU
+backend on a software renderer or without GL: :func:`shaderworks.noise.api.choose_backend`),
+NumPy where that cannot run the kind; cuts, lattice values and the precision sweep use NumPy
+(the same float32 arithmetic as the GLSL; the chosen backend's agreement with NumPy is
+checked on a grid).
 """
 
 from __future__ import annotations
@@ -150,15 +152,23 @@ def _check_kinds(kinds: Sequence[str]) -> list[str]:
 
 
 def _grid_backend(kind: str, options: dict[str, Any]) -> tuple[str, str]:
-    """("gl", "") when the kind's GLSL twin runs here, else ("numpy", why not)."""
-    try:
-        quality.sample_grid(kind, 8, backend="gl", **options)
-    except GLUnavailableError as exc:
-        return "numpy", f"no OpenGL context ({exc.message})"
-    except (GLSLError, AttributeError, NotImplementedError) as exc:
-        # AttributeError: a module without glsl_call (a NumPy-only noise).
-        return "numpy", f"no GLSL version usable ({type(exc).__name__}: {exc})"
-    return "gl", ""
+    """(backend, note) for the grids: ``backend="auto"``'s pick (:func:`~shaderworks.noise.api.
+    choose_backend`), tried on a small grid first; NumPy where that cannot run here."""
+    from shaderworks.noise.api import choose_backend
+
+    backend, why = choose_backend()
+    if backend != "numpy":
+        try:
+            quality.sample_grid(kind, 8, backend=backend, **options)
+        except GLUnavailableError as exc:
+            backend, why = "numpy", f"no OpenGL context ({exc.message})"
+        except (GLSLError, AttributeError, NotImplementedError) as exc:
+            # AttributeError: a module without glsl_call (a NumPy-only noise).
+            backend, why = "numpy", f"no GLSL version usable ({type(exc).__name__}: {exc})"
+    return backend, f"Grids use the {_BACKEND_NAMES[backend]} backend: {why}."
+
+
+_BACKEND_NAMES = {"gl": "GL", "cpu": "compiled CPU", "numpy": "NumPy"}
 
 
 # --------------------------------------------------------------------------- figures
@@ -526,22 +536,28 @@ def _octaves(sec: _Section, figs: _Figures, seed: int, opts: dict[str, Any]) -> 
 
 
 def _agreement(sec: _Section, seed: int, opts: dict[str, Any]) -> None:
-    if sec.backend != "gl":
+    if sec.backend == "numpy":
         return
     args = dict(scale=SAMPLE_SCALE / 4, seed=seed, **opts)
-    gl = quality.sample_grid(sec.kind, 64, backend="gl", **args)
-    cpu = quality.sample_grid(sec.kind, 64, backend="numpy", **args)
-    diff = np.abs(gl - cpu)
+    chosen = quality.sample_grid(sec.kind, 64, backend=sec.backend, **args)
+    twin = quality.sample_grid(sec.kind, 64, backend="numpy", **args)
+    diff = np.abs(chosen - twin)
+    label = _BACKEND_NAMES[sec.backend].split()[-1]  # GL, CPU
     bound = BOUNDS["backend_agreement"]
     if sec.kind == "spot":  # a binary noise: count the pixels that flip on a dot's edge
         flipped = float(np.mean(diff > 0.5))
         sec.checks.append(
-            Check("GL vs NumPy: pixels that differ", f"{flipped:.3%}", "<= 0.1%", flipped <= 1e-3)
+            Check(
+                f"{label} vs NumPy: pixels that differ",
+                f"{flipped:.3%}",
+                "<= 0.1%",
+                flipped <= 1e-3,
+            )
         )
         return
     sec.checks.append(
         Check(
-            "GL vs NumPy: max difference",
+            f"{label} vs NumPy: max difference",
             _fmt(float(diff.max())),
             f"<= {bound:g}",
             float(diff.max()) <= bound,
@@ -563,10 +579,8 @@ def _worley_order(sec: _Section, size: int, seed: int) -> None:
 def _kind_section(kind: str, folder: Path, size: int, seed: int) -> _Section:
     start = time.perf_counter()
     opts = dict(_OPTIONS.get(kind, {}))
-    backend, why = _grid_backend(kind, opts)
-    sec = _Section(kind=kind, backend=backend)
-    if why:
-        sec.notes.append(f"Grids use the NumPy backend: {why}.")
+    backend, note = _grid_backend(kind, opts)
+    sec = _Section(kind=kind, backend=backend, notes=[note])
     figs = _Figures(folder)
     values = _samples(sec, figs, size, seed, opts)
     _range(sec, figs, values)
