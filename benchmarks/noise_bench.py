@@ -1,9 +1,15 @@
-"""Noise throughput: shaderworks (NumPy and GL backends) against the Python noise packages.
+"""Noise throughput: shaderworks (NumPy, compiled CPU and GL backends) against Python peers.
 
 Runs everyone side by side in one process on the same points: 1024x1024 2D points and
-128^3 3D points, for Perlin, simplex and cellular (Worley F1) noise, and prints Mpoints/s
-and the ratio to the fastest peer. Targets (2-core CI machines): GL backend >= 2x the
-fastest peer for each kind; NumPy backend >= 3x vnoise.
+128^3 3D points, for Perlin, simplex and cellular (Worley F1) noise, and prints Mpoints/s,
+the ratio to the fastest peer and, per kind, every backend's ratio to pyfastnoiselite.
+Targets (2-core CI machines): the CPU backend >= 4x pyfastnoiselite for 2D Perlin, 3D
+simplex and 2D cellular, >= 2x for the others. Every function is called once before it is
+timed (JIT compiles, caches).
+
+The CPU backend's first-call compile time is measured apart, in fresh processes with an
+empty Numba cache directory: cold (the first process compiles and writes the cache), then
+warm (a second process loads it; target: under 1 s for every kind).
 
 Peers (``pip install pyfastnoiselite opensimplex noise vnoise``; missing ones are skipped):
 pyfastnoiselite (``gen_from_coords``), opensimplex (``noise2array``/``noise3array``),
@@ -16,6 +22,11 @@ from __future__ import annotations
 
 import argparse
 import importlib.util
+import json
+import os
+import subprocess
+import sys
+import tempfile
 import time
 from collections.abc import Callable
 
@@ -55,9 +66,52 @@ def ours(kind: str, dimension: int, quick: bool) -> dict[str, Callable[[], objec
     grid_kind = "worley" if kind == "cellular" else kind
     return {
         "shaderworks numpy": lambda: call(*pts),
+        "shaderworks cpu (points)": lambda: call(*pts, backend="cpu"),
+        "shaderworks cpu (grid)": lambda: noise.grid(grid_kind, shape, scale=SCALE, backend="cpu"),
         "shaderworks gl (points)": lambda: call(*pts, backend="gl"),
-        "shaderworks gl (grid)": lambda: noise.grid(grid_kind, shape, scale=SCALE),
+        "shaderworks gl (grid)": lambda: noise.grid(grid_kind, shape, scale=SCALE, backend="gl"),
     }
+
+
+# (kind, dimension) -> the CPU backend's target as a multiple of pyfastnoiselite
+TARGETS = {("perlin", 2): 4.0, ("simplex", 3): 4.0, ("cellular", 2): 4.0}
+DEFAULT_TARGET = 2.0
+CASES = [(kind, dimension) for kind in ("perlin", "simplex", "cellular") for dimension in (2, 3)]
+
+# Run in a fresh interpreter: the first call of every measured kernel, timed one by one.
+_FIRST_CALLS = """
+import json, sys, time
+start = time.perf_counter()
+import numpy as np
+from shaderworks import noise
+from shaderworks.noise import cpu
+cpu._load()  # imports Numba and the kernel modules
+times = {"import": time.perf_counter() - start}
+calls = {"perlin": noise.perlin, "simplex": noise.simplex, "cellular": noise.worley}
+for kind, dimension in json.loads(sys.argv[1]):
+    pts = [np.linspace(0.0, 3.0, 16, dtype=np.float32)] * dimension
+    start = time.perf_counter()
+    calls[kind](*pts, backend="cpu")
+    times[f"{kind} {dimension}D"] = time.perf_counter() - start
+print(json.dumps(times))
+"""
+
+
+def first_calls() -> tuple[dict[str, float], dict[str, float]]:
+    """(cold, warm) first-call seconds per kind, in two fresh processes sharing a cache dir."""
+    with tempfile.TemporaryDirectory(prefix="numba-cache-") as cache:
+        env = {**os.environ, "NUMBA_CACHE_DIR": cache}
+        runs = []
+        for _ in range(2):
+            done = subprocess.run(
+                [sys.executable, "-c", _FIRST_CALLS, json.dumps(CASES)],
+                env=env,
+                capture_output=True,
+                text=True,
+                check=True,
+            )
+            runs.append(json.loads(done.stdout.strip().splitlines()[-1]))
+    return runs[0], runs[1]
 
 
 def peers(kind: str, dimension: int, quick: bool) -> dict[str, tuple[Callable[[], object], int]]:
@@ -114,30 +168,57 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--repeats", type=int, default=3)
     parser.add_argument("--quick", action="store_true", help="small grids (a smoke test)")
+    parser.add_argument("--no-compile", action="store_true", help="skip the compile timing")
     args = parser.parse_args()
     from shaderworks.gl.context import capabilities
+    from shaderworks.noise.api import choose_backend
 
-    print(f"renderer: {capabilities().renderer}\n")
-    for kind in ("perlin", "simplex", "cellular"):
-        for dimension in (2, 3):
-            count = points(dimension, args.quick)[0].size
-            rows: dict[str, float] = {}
-            for name, (function, n) in peers(kind, dimension, args.quick).items():
-                rows[name] = timed(function, n, args.repeats)
-            peer_rates = dict(rows)
-            for name, function in ours(kind, dimension, args.quick).items():
-                rows[name] = timed(function, count, args.repeats)
-            fastest = max(peer_rates.values(), default=None)
-            vnoise_rate = peer_rates.get("vnoise")
-            print(f"{kind} {dimension}D, {count} points")
-            for name, rate in rows.items():
-                extra = ""
-                if fastest and name.startswith("shaderworks"):
-                    extra = f"   {rate / fastest:5.2f}x fastest peer"
-                    if vnoise_rate and "numpy" in name:
-                        extra += f", {rate / vnoise_rate:5.2f}x vnoise"
-                print(f"   {name:26s} {rate:9.1f} Mpts/s{extra}")
-            print()
+    print(f"renderer: {capabilities().renderer}; backend='auto' picks {choose_backend()[0]}")
+    print(time.strftime("date: %Y-%m-%d %H:%M UTC", time.gmtime()) + "\n")
+    if not args.no_compile:
+        cold, warm = first_calls()
+        print("CPU backend first call (fresh process, own Numba cache dir):")
+        print(f"   {'':14s} {'cold':>8s} {'warm':>8s}")
+        for name in cold:
+            mark = "" if name == "import" else ("  ok" if warm[name] < 1.0 else "  over 1 s")
+            print(f"   {name:14s} {cold[name]:7.2f}s {warm[name]:7.2f}s{mark}")
+        print()
+    summary: list[str] = []
+    for kind, dimension in CASES:
+        count = points(dimension, args.quick)[0].size
+        rows: dict[str, float] = {}
+        for name, (function, n) in peers(kind, dimension, args.quick).items():
+            rows[name] = timed(function, n, args.repeats)
+        peer_rates = dict(rows)
+        for name, function in ours(kind, dimension, args.quick).items():
+            rows[name] = timed(function, count, args.repeats)
+        fastest = max(peer_rates.values(), default=None)
+        vnoise_rate = peer_rates.get("vnoise")
+        print(f"{kind} {dimension}D, {count} points")
+        for name, rate in rows.items():
+            extra = ""
+            if fastest and name.startswith("shaderworks"):
+                extra = f"   {rate / fastest:5.2f}x fastest peer"
+                if vnoise_rate and "numpy" in name:
+                    extra += f", {rate / vnoise_rate:5.2f}x vnoise"
+            print(f"   {name:26s} {rate:9.1f} Mpts/s{extra}")
+        fast = peer_rates.get("pyfastnoiselite")
+        if fast:
+            ours_rates = {k: v for k, v in rows.items() if k.startswith("shaderworks")}
+            ratios = " | ".join(f"{rate / fast:.2f}x" for rate in ours_rates.values())
+            target = TARGETS.get((kind, dimension), DEFAULT_TARGET)
+            best_cpu = max(rows["shaderworks cpu (points)"], rows["shaderworks cpu (grid)"])
+            met = "met" if best_cpu / fast >= target else "NOT met"
+            summary.append(
+                f"| {kind} {dimension}D | {fast:.1f} | {ratios} | >= {target:g}x {met} |"
+            )
+        print()
+    if summary:
+        names = [k.removeprefix("shaderworks ") for k in ours("perlin", 2, True)]
+        print("ratios to pyfastnoiselite (its Mpts/s; CPU target judged on the faster CPU path):")
+        print("| kind | pyfastnoiselite Mpts/s | " + " | ".join(names) + " | CPU target |")
+        print("|---" * (len(names) + 3) + "|")
+        print("\n".join(summary))
 
 
 if __name__ == "__main__":
