@@ -6,6 +6,7 @@ import os
 import subprocess
 import sys
 from collections.abc import Iterator
+from typing import Any
 
 import numpy as np
 import pytest
@@ -80,7 +81,7 @@ def test_choice_is_cached(monkeypatch: pytest.MonkeyPatch) -> None:
     ],
 )
 def test_auto_grid_equals_the_chosen_backend(
-    kind: str, shape: tuple[int, ...], options: dict[str, object]
+    kind: str, shape: tuple[int, ...], options: dict[str, Any]
 ) -> None:
     chosen, _ = api.choose_backend()
     auto = api.grid(kind, shape, scale=3.5, offset=0.25, **options)  # the default is auto
