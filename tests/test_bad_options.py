@@ -198,7 +198,7 @@ CLI = [
     cli_case(
         "noise-backend-bogus",
         noise_cli("perlin", "--backend", "cuda"),
-        r"--backend: unknown value 'cuda'.*accepted: gl, numpy",
+        r"--backend: unknown value 'cuda'.*accepted: auto, gl, cpu, numpy",
     ),
     cli_case(
         "noise-octaves-on-worley",
