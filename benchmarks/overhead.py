@@ -4,7 +4,9 @@
    loop doing the same draw and read-back (the lecture's brick shader on a sphere, 1280x720).
    Target: ratio <= 1.1.
 2. Animation export (``render --frames`` to MP4 and to a PNG sequence) against the bare
-   render loop. Target: >= 0.8 of the bare loop's frames/s.
+   render loop. Target: >= 0.8 of the bare loop's frames/s. MP4 frames are converted to
+   yuv420p on the GPU and read back one frame late; the MP4 export through an RGB
+   read-back (the earlier path, converted by ffmpeg) is timed beside it.
 
 Run: ``.venv/bin/python benchmarks/overhead.py [--frames N]``
 """
@@ -22,7 +24,7 @@ import numpy as np
 
 import shaderworks as sw
 from shaderworks.api import Renderer, make_draw
-from shaderworks.cli.commands import render_animation
+from shaderworks.cli.commands import render_animation, yuv420p_frames
 from shaderworks.gl.context import get_context
 from shaderworks.glsl.source import load_source, preprocess
 
@@ -116,12 +118,22 @@ def bare_frames(renderer: Renderer, count: int) -> float:
 
 
 def export_frames(renderer: Renderer, count: int, output: Path) -> float:
-    """What ``shaderworks render --frames`` does: an 8-bit target, the writer, a progress bar."""
+    """What ``shaderworks render --frames`` does: an 8-bit target, the writer, a progress bar;
+    for an MP4 the frames are converted to yuv420p on the GPU and read back one frame late."""
     start = time.perf_counter()
-    rgb = output.suffix == ".mp4"  # what the CLI reads for video: no alpha
-    frames = (
-        renderer.frame_uint8(time=i / 30, frame=i, components=3 if rgb else 4) for i in range(count)
-    )
+    if output.suffix == ".mp4":
+        calls = ({"time": i / 30, "frame": i} for i in range(count))
+        render_animation(yuv420p_frames(renderer, calls), count, output, 30.0)
+    else:
+        frames = (renderer.frame_uint8(time=i / 30, frame=i) for i in range(count))
+        render_animation(frames, count, output, 30.0)
+    return count / (time.perf_counter() - start)
+
+
+def export_rgb_frames(renderer: Renderer, count: int, output: Path) -> float:
+    """The MP4 export before the GPU conversion: RGB read back, converted by ffmpeg."""
+    start = time.perf_counter()
+    frames = (renderer.frame_uint8(time=i / 30, frame=i, components=3) for i in range(count))
     render_animation(frames, count, output, 30.0)
     return count / (time.perf_counter() - start)
 
@@ -160,16 +172,18 @@ def main() -> None:
     for i in range(3):
         renderer.frame(frame=i)
         exporter.frame_uint8(frame=i)
-    bares, mp4s, pngs = [], [], []
+    bares, mp4s, rgbs, pngs = [], [], [], []
     with tempfile.TemporaryDirectory() as folder:
         for _ in range(args.repeats):  # interleaved, like section 1
             bares.append(bare_frames(renderer, args.frames))
             mp4s.append(export_frames(exporter, args.frames, Path(folder) / "a.mp4"))
+            rgbs.append(export_rgb_frames(exporter, args.frames, Path(folder) / "b.mp4"))
             pngs.append(export_frames(exporter, args.frames, Path(folder) / "seq"))
-    bare, mp4, png = max(bares), max(mp4s), max(pngs)
+    bare, mp4, rgb, png = max(bares), max(mp4s), max(rgbs), max(pngs)
     print("2. animation export, frames/s (best of", args.repeats, ")")
     print(f"   bare render loop      : {bare:7.1f}")
     print(f"   render --frames .mp4  : {mp4:7.1f}   ratio {mp4 / bare:.3f}   (target >= 0.8)")
+    print(f"   .mp4 via RGB read-back: {rgb:7.1f}   ratio {rgb / bare:.3f}   (the path before)")
     print(f"   render --frames dir/  : {png:7.1f}   ratio {png / bare:.3f}   (PNG sequence)")
 
 

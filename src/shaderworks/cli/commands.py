@@ -7,9 +7,9 @@ import contextlib
 import dataclasses
 import re
 import sys
-from collections.abc import Collection
+from collections.abc import Collection, Iterable, Iterator
 from pathlib import Path
-from typing import TYPE_CHECKING, cast
+from typing import TYPE_CHECKING, Any, cast
 
 from shaderworks.cli.ao_bake import cmd_ao_bake as cmd_ao_bake  # dispatched by name
 from shaderworks.cli.main import (
@@ -25,7 +25,9 @@ from shaderworks.progress import progress_bar
 if TYPE_CHECKING:
     import numpy as np
 
+    from shaderworks.api import Renderer
     from shaderworks.gl.program import CompiledProgram
+    from shaderworks.io.writers import Yuv420Frame
     from shaderworks.project.runner import ProjectRunner
     from shaderworks.scene.camera import Camera
     from shaderworks.vocabulary import StageName
@@ -44,15 +46,42 @@ def _clear(text: str) -> tuple[float, float, float, float]:
 
 
 def render_animation(frames, count: int, output: Path, fps: float) -> Path:  # noqa: ANN001
-    """Write ``count`` frames from the iterator ``frames`` with a progress bar."""
-    from shaderworks.io.writers import FrameWriter
+    """Write ``count`` frames from the iterator ``frames`` (images, or the yuv420p frames of
+    :func:`yuv420p_frames` for an MP4) with a progress bar."""
+    from shaderworks.io.writers import FrameWriter, Yuv420Frame
 
     with progress_bar() as bar, FrameWriter(output, fps=fps, count=count) as writer:
         task = bar.add_task(f"rendering {output}", total=count)
         for image in frames:
-            writer.append(image)
+            if isinstance(image, Yuv420Frame):  # converted on the GPU already (MP4)
+                writer.append_yuv420p(image.data, image.size)
+            else:
+                writer.append(image)
             bar.advance(task)
     return output
+
+
+def yuv420p_frames(renderer: Renderer, calls: Iterable[dict[str, Any]]) -> Iterator[Yuv420Frame]:
+    """The frames of ``renderer`` drawn with each keyword set of ``calls``, as yuv420p bytes
+    for an MP4: converted by a shader pass and read back one frame late, so the read-back
+    of a frame overlaps the draw of the next (see :mod:`shaderworks.gl.yuv`)."""
+    import numpy as np
+
+    from shaderworks.diagnose import coverage_warning
+    from shaderworks.gl.yuv import yuv420p_frames as converted
+    from shaderworks.io.writers import Yuv420Frame
+
+    size = renderer.spec.size
+
+    def drawn() -> Iterator[Any]:  # moderngl textures (cli/ does not import moderngl)
+        for call in calls:
+            renderer._draw(**call)  # the frame stays on the GPU: no RGB read-back
+            # what frame_uint8 says of a frame that drew nothing (8-bit: never NaN)
+            coverage_warning(np.zeros((1, 1, 3), np.uint8), samples=renderer._samples)
+            yield renderer.target.texture()
+
+    for data in converted(drawn(), size):
+        yield Yuv420Frame(data, size)
 
 
 def _draw_from_args(args: argparse.Namespace):  # noqa: ANN202
@@ -361,12 +390,17 @@ def cmd_render(args: argparse.Namespace) -> int:
         return 0
     base = spec.camera or Camera.framing(spec.mesh, aspect=spec.size[0] / spec.size[1])
 
-    def frame_images():  # noqa: ANN202
+    def calls():  # noqa: ANN202
         for i in range(frames):
             camera = base.orbit(360.0 * i / frames) if args.turntable else base
-            yield draw(time=args.time + i / fps, frame=i, camera=camera)
+            yield {"time": args.time + i / fps, "frame": i, "camera": camera}
 
-    render_animation(frame_images(), frames, output, fps)
+    from shaderworks.gl.yuv import supported
+
+    if output.suffix.lower() == ".mp4" and supported(spec.size):
+        render_animation(yuv420p_frames(renderer, calls()), frames, output, fps)
+    else:
+        render_animation((draw(**call) for call in calls()), frames, output, fps)
     print(output)
     return 0
 

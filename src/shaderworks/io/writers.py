@@ -52,6 +52,7 @@ import time
 import warnings
 import zlib
 from collections.abc import Iterator
+from dataclasses import dataclass
 from pathlib import Path
 from types import TracebackType
 from typing import Any, Literal
@@ -323,7 +324,10 @@ class FrameWriter:
         # Encoding (zlib, the pipe to ffmpeg, GIF quantising) releases the GIL: do it on a
         # worker thread so that the next frame renders meanwhile.
         self._threaded = self.kind != "image"
-        self._queue: queue.Queue[tuple[int, np.ndarray] | None] = queue.Queue(maxsize=3)
+        self._queue: queue.Queue[tuple[int, np.ndarray | Yuv420Frame] | None] = queue.Queue(
+            maxsize=3
+        )
+        self._input: str | None = None  # "rgb" or "yuv420p": what append() was given
         self._worker: threading.Thread | None = None
         self._worker_error: BaseException | None = None
 
@@ -331,12 +335,44 @@ class FrameWriter:
 
     def append(self, rgba: np.ndarray) -> None:
         """Add the next frame: float ``(H, W, 4)``, all frames the same size."""
+        self._check_open()
+        data = _as_rgba(rgba)
+        self._check_frame((data.shape[0], data.shape[1]), "rgb")
+        self._queue_frame(data)
+
+    def append_yuv420p(self, data: np.ndarray | bytes, size: tuple[int, int]) -> None:
+        """Add the next frame of an ``.mp4`` as yuv420p bytes, as the encoder stores it.
+
+        ``size`` is the image's (width, height); ``data`` holds the Y plane and the half-size
+        U and V planes (BT.601, limited range, rows from the top) of the image padded to an
+        even size by repeating its last column or row, ``w * h * 3 // 2`` bytes for the padded
+        ``(w, h)``: what :class:`shaderworks.gl.yuv.Yuv420Reader` reads back. The encoder
+        then converts nothing. All frames of one output come the same way, RGB or yuv420p.
+        """
+        self._check_open()
+        if self.kind != "video" or self.path.suffix.lower() != ".mp4":
+            raise ValueError(f"yuv420p frames go to an .mp4 file, not to {self.path}")
+        width, height = int(size[0]), int(size[1])
+        padded = (width + width % 2, height + height % 2)
+        planes = np.frombuffer(data, dtype=np.uint8) if isinstance(data, bytes) else data
+        planes = np.asarray(planes)
+        if planes.dtype != np.uint8 or planes.size != padded[0] * padded[1] * 3 // 2:
+            raise ValueError(
+                f"a yuv420p frame of {width}x{height} is {padded[0] * padded[1] * 3 // 2} "
+                f"bytes (uint8), got {planes.size} of {planes.dtype}"
+            )
+        self._check_frame((height, width), "yuv420p")
+        self._queue_frame(Yuv420Frame(planes.reshape(-1), (width, height)))
+
+    def _check_open(self) -> None:
+        """Refuse a frame after :meth:`close` and one past ``count``."""
         if self._finished:
             raise ValueError(f"FrameWriter for {self.path} is already closed")
         if self.count is not None and self.frames_written >= self.count:
             raise ValueError(f"FrameWriter for {self.path} expected {self.count} frames, got more")
-        data = _as_rgba(rgba)
-        shape = (data.shape[0], data.shape[1])
+
+    def _check_frame(self, shape: tuple[int, int], kind: str) -> None:
+        """Refuse a change of size, and a change between RGB and yuv420p."""
         if self._shape is None:
             self._shape = shape
         elif shape != self._shape:
@@ -344,6 +380,15 @@ class FrameWriter:
                 f"frame {self.frames_written} is {shape[1]}x{shape[0]}, "
                 f"earlier frames are {self._shape[1]}x{self._shape[0]}"
             )
+        if self._input is None:
+            self._input = kind
+        elif kind != self._input:
+            raise ValueError(
+                f"frame {self.frames_written} of {self.path} is {kind}, earlier ones are "
+                f"{self._input}: append all frames one way"
+            )
+
+    def _queue_frame(self, data: np.ndarray | Yuv420Frame) -> None:
         if self._worker_error is not None:
             self._fail_from_worker()
         try:
@@ -404,7 +449,7 @@ class FrameWriter:
             self._made_folder = None
         self._image = None
 
-    def _enqueue(self, index: int, data: np.ndarray) -> None:
+    def _enqueue(self, index: int, data: np.ndarray | Yuv420Frame) -> None:
         if self._worker is None:
             self._worker = threading.Thread(target=self._work, name="frame-writer", daemon=True)
             self._worker.start()
@@ -461,9 +506,12 @@ class FrameWriter:
 
     # -- per-kind work ---------------------------------------------------------------
 
-    def _append(self, data: np.ndarray, index: int) -> None:
+    def _append(self, data: np.ndarray | Yuv420Frame, index: int) -> None:
         with reporting(self.path):
-            self._append_kind(data, index)
+            if isinstance(data, Yuv420Frame):
+                self._append_mp4_yuv(data)
+            else:
+                self._append_kind(data, index)
 
     def _append_kind(self, data: np.ndarray, index: int) -> None:
         suffix = self.path.suffix.lower()
@@ -488,19 +536,36 @@ class FrameWriter:
         else:
             self._append_mp4(data)
 
-    def _append_mp4(self, data: np.ndarray) -> None:
-        rgb = _to_uint8(data)[:, :, :3]
-        # yuv420p stores colour at half resolution, so both sizes must be even.
-        pad_rows, pad_cols = rgb.shape[0] % 2, rgb.shape[1] % 2
+    def _warn_odd(self, width: int, height: int) -> None:
+        """yuv420p stores colour at half resolution, so both sizes must be even."""
+        pad_rows, pad_cols = height % 2, width % 2
         if (pad_rows or pad_cols) and self._video is None:
             warnings.warn(
-                f"{self.path}: {rgb.shape[1]}x{rgb.shape[0]} is stored as "
-                f"{rgb.shape[1] + pad_cols}x{rgb.shape[0] + pad_rows}: H.264 in yuv420p (the "
+                f"{self.path}: {width}x{height} is stored as "
+                f"{width + pad_cols}x{height + pad_rows}: H.264 in yuv420p (the "
                 "colour format every player reads) needs an even width and height, so the "
                 "edge pixels are repeated once; render an even size to avoid it",
                 UserWarning,
-                stacklevel=2,
+                stacklevel=3,
             )
+
+    def _append_mp4_yuv(self, frame: Yuv420Frame) -> None:
+        width, height = frame.size
+        self._warn_odd(width, height)
+        if self._video is None:
+            self._tmp = _temp_sibling(self.path)
+            self._video = _Yuv420Encoder(
+                self._tmp, (width + width % 2, height + height % 2), self.fps
+            )
+        try:
+            self._video.append_data(frame.data)
+        except (OSError, RuntimeError, ValueError) as exc:
+            raise self._ffmpeg_error(exc) from exc
+
+    def _append_mp4(self, data: np.ndarray) -> None:
+        rgb = _to_uint8(data)[:, :, :3]
+        self._warn_odd(rgb.shape[1], rgb.shape[0])
+        pad_rows, pad_cols = rgb.shape[0] % 2, rgb.shape[1] % 2
         if pad_rows or pad_cols:
             rgb = np.pad(rgb, ((0, pad_rows), (0, pad_cols), (0, 0)), mode="edge")
         if self._video is None:
@@ -517,9 +582,7 @@ class FrameWriter:
                 quality=None,
                 macro_block_size=1,  # we pad ourselves; imageio would resize instead
                 ffmpeg_log_level="error",
-                # ultrafast: many times the speed of x264's default preset, for renders whose
-                # smooth frames compress well anyway; CRF 18 keeps them visually lossless.
-                output_params=["-crf", "18", "-preset", "ultrafast"],
+                output_params=list(_X264_PARAMS),
             )
         try:
             self._video.append_data(np.ascontiguousarray(rgb))
@@ -755,6 +818,48 @@ def _disk_trouble(folder: Path) -> int | None:
     if info.f_bavail * info.f_frsize < 1 << 20:
         return errno.ENOSPC
     return None
+
+
+# ultrafast: many times the speed of x264's default preset, for renders whose smooth frames
+# compress well anyway; CRF 18 keeps them visually lossless.
+_X264_PARAMS = ("-crf", "18", "-preset", "ultrafast")
+
+
+@dataclass(frozen=True)
+class Yuv420Frame:
+    """One frame of yuv420p bytes (see :meth:`FrameWriter.append_yuv420p`) and the
+    (width, height) of the image it shows."""
+
+    data: np.ndarray
+    size: tuple[int, int]
+
+
+class _Yuv420Encoder:
+    """ffmpeg fed yuv420p bytes (imageio-ffmpeg's ``write_frames``): the same encoder
+    settings as the RGB path, with no colour conversion or flip left to do."""
+
+    def __init__(self, path: Path, size: tuple[int, int], fps: float) -> None:
+        import imageio_ffmpeg  # type: ignore[import-untyped]
+
+        self._frames = imageio_ffmpeg.write_frames(
+            str(path),
+            size,
+            pix_fmt_in="yuv420p",
+            pix_fmt_out="yuv420p",
+            fps=fps,
+            codec="libx264",
+            quality=None,
+            macro_block_size=1,
+            ffmpeg_log_level="error",
+            output_params=list(_X264_PARAMS),
+        )
+        self._frames.send(None)  # starts ffmpeg
+
+    def append_data(self, data: np.ndarray) -> None:
+        self._frames.send(data)
+
+    def close(self) -> None:
+        self._frames.close()
 
 
 class _GifStream:
