@@ -169,3 +169,46 @@ def test_append_yuv420p_checks_its_input(tmp_path: Path) -> None:
     writer.abort()
     assert not (tmp_path / "a.mp4").exists()
     assert not [p for p in tmp_path.iterdir() if p.name.startswith(".shaderworks.tmp")]
+
+
+# -- the GL point path of noise: one coordinate texture per size, reused -----------------
+
+
+def _texture_cache_misses() -> int:
+    from shaderworks.gl.session import session
+
+    return session().textures.stats().misses
+
+
+@pytest.mark.parametrize(("count", "fewer"), [(16421, 16400), (40, 37)])
+def test_noise_points_reuse_their_texture_and_match_numpy(count: int, fewer: int) -> None:
+    """Points over several texel rows and a partial last row; a second, smaller call of the
+    same texture size (whose last row holds stale coordinates) still gives exact values,
+    and makes no new texture."""
+    from shaderworks import noise
+
+    rng = np.random.default_rng(count)
+    xy = rng.uniform(-20, 20, (2, count)).astype(np.float32)
+    first = noise.perlin(xy[0], xy[1], backend="gl")
+    np.testing.assert_allclose(first, noise.perlin(xy[0], xy[1]), atol=1e-4)
+    misses = _texture_cache_misses()
+    # the same rows and texels of the coordinate texture: the same texture
+    other = rng.uniform(-20, 20, (2, fewer)).astype(np.float32)
+    second = noise.perlin(other[0], other[1], backend="gl")
+    assert _texture_cache_misses() == misses
+    np.testing.assert_allclose(second, noise.perlin(other[0], other[1]), atol=1e-4)
+    np.testing.assert_allclose(first, noise.perlin(xy[0], xy[1]), atol=1e-4)  # not overwritten
+    assert second.shape == (fewer,)
+    assert get_context().error == "GL_NO_ERROR"
+
+
+def test_noise_points_with_several_outputs() -> None:
+    """Three outputs (a 2D simplex and its gradient) come back through the padded layout."""
+    from shaderworks import noise
+
+    rng = np.random.default_rng(3)
+    xy = rng.uniform(-5, 5, (2, 3001)).astype(np.float32)
+    value, grad = noise.simplex(xy[0], xy[1], grad=True, backend="gl")
+    want_value, want_grad = noise.simplex(xy[0], xy[1], grad=True)
+    np.testing.assert_allclose(value, want_value, atol=1e-4)
+    np.testing.assert_allclose(grad, want_grad, atol=2e-3)

@@ -14,12 +14,14 @@ from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
 from contextlib import AbstractContextManager
+from typing import Any
 
 import numpy as np
 
 from shaderworks.errors import InputError
 from shaderworks.gl.draw import PassState, draw
 from shaderworks.gl.program import build_program, request_from
+from shaderworks.gl.session import session
 from shaderworks.gl.targets import MAX_SIZE, RenderTarget, leased_target
 from shaderworks.gl.textures import data_texture
 from shaderworks.glsl.source import ShaderSource
@@ -138,8 +140,10 @@ def _run(
     uniforms: Mapping[str, object],
     defines: Mapping[str, object] | None,
     textures: Mapping[str, object] | None = None,
+    out: np.ndarray | None = None,
 ) -> np.ndarray:
-    """Draw one fullscreen pass and read the target back as float32 (rows, texels*channels)."""
+    """Draw one fullscreen pass and read the target back as float32 (rows, texels*channels),
+    into ``out`` (C-contiguous float32 of that many values) when given."""
     compiled = _program(fragment, defines)
     # our own sw_* uniforms may be optimised away (an expression that ignores p.y): skip them
     uniforms = {
@@ -159,8 +163,34 @@ def _run(
             place="uniforms",
         )
         width, height = size
-        data = target.framebuffer.read(components=channels, dtype="f4")
-    return np.frombuffer(data, dtype=np.float32).reshape(height, width * channels)
+        if out is None:
+            out = np.empty((height, width * channels), dtype=np.float32)
+        # straight into the caller's array: no bytes object, no copy out of it
+        target.framebuffer.read_into(out, components=channels, dtype="f4")
+    return out.reshape(height, width * channels)
+
+
+def _coordinates(points: np.ndarray, size: tuple[int, int]) -> Any:
+    """The coordinate texture of ``size`` (rows, texels) holding ``points`` row-major, one
+    texel a point: one texture per size and dimension, kept in the session's texture cache
+    and rewritten in place (no allocation per call). Texels past the last point keep what
+    an earlier call left there; their results are never read."""
+    rows, texels = size
+    count, dimension = points.shape
+    key = ("noise point coordinates", rows, texels, dimension)
+    cache = session().textures
+    texture = cache.get(key)
+    if texture is None:
+        texture = data_texture(np.zeros((rows, texels, dimension), dtype=np.float32))
+        cache.put(key, texture, rows * texels * dimension * 4)
+    full = count // texels
+    if full:  # whole rows straight from the caller's array
+        texture.write(points[: full * texels], viewport=(0, 0, texels, full))
+    if count > full * texels:
+        last = np.zeros((texels, dimension), dtype=np.float32)
+        last[: count - full * texels] = points[full * texels :]
+        texture.write(last, viewport=(0, full, texels, 1))
+    return texture
 
 
 def evaluate_call(call: GLSLCall, points: np.ndarray) -> np.ndarray:
@@ -205,7 +235,7 @@ def evaluate(
     ``points`` is (N, d) or (N,) for d = 1; returns float32 (N, outputs) (or (N,) when
     ``outputs`` is 1). ``includes`` are library files such as ``"noise/perlin_noise.glsl"``.
     """
-    pts = np.asarray(points, dtype=np.float32)
+    pts = np.ascontiguousarray(points, dtype=np.float32)
     if pts.ndim == 1:
         pts = pts[:, None]
     if pts.ndim != 2:
@@ -226,31 +256,27 @@ def evaluate(
     height = -(-texels // width)
     if height > MAX_SIZE:
         raise InputError(f"too many points ({count}); evaluate at most {_WIDTH * MAX_SIZE * pack}")
-    # one texel per point, as many channels as coordinates (less to upload)
-    padded = np.empty((height * width * pack, dimension), dtype=np.float32)
-    padded[:count] = pts
-    padded[count:] = 0.0
-    coords = data_texture(padded.reshape(height, width * pack, dimension))
+    coords = _coordinates(pts, (height, width * pack))
     channels = 4 if outputs == 3 else pack * outputs
-    try:
-        fragment = _fragment(
-            _POINTS_MAIN,
-            _point_samples(dimension, pack),
-            expression,
-            dimension,
-            outputs,
-            pack,
-            includes,
-            declarations,
-        )
-        data = _run(
-            fragment, (width, height), channels, uniforms or {}, defines, {"sw_coords": coords}
-        )
-    finally:
-        coords.release()
+    fragment = _fragment(
+        _POINTS_MAIN,
+        _point_samples(dimension, pack),
+        expression,
+        dimension,
+        outputs,
+        pack,
+        includes,
+        declarations,
+    )
     per_sample = 4 if outputs == 3 else outputs
+    # the caller's result itself: read back into, then returned as a view of it (the texels
+    # past the last point only pad the last row)
+    data = np.empty(height * width * pack * per_sample, dtype=np.float32)
+    _run(fragment, (width, height), channels, uniforms or {}, defines, {"sw_coords": coords}, data)
     result = data.reshape(-1, per_sample)[:count, :outputs]
-    return result[:, 0].copy() if outputs == 1 else result.copy()
+    if outputs == 1:
+        return result[:, 0]
+    return result if per_sample == outputs else result.copy()
 
 
 def evaluate_grid(
