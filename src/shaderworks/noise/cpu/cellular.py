@@ -51,22 +51,14 @@ def _key3(dx: np.float32, dy: np.float32, dz: np.float32, metric: int) -> np.flo
     return max(max(abs(dx), abs(dy)), abs(dz))
 
 
-_BLOCK = 64  # points updated together per search cell (one SIMD-friendly inner loop)
-
-
-@njit(inline="always", cache=True)
-def _insert(
-    b0: np.ndarray, b1: np.ndarray, b2: np.ndarray, b3: np.ndarray, i: int, key: np.float32
-) -> None:
-    """The twin's min/max network (top down, so the old values are used)."""
-    b3[i] = min(b3[i], max(b2[i], key))
-    b2[i] = min(b2[i], max(b1[i], key))
-    b1[i] = min(b1[i], max(b0[i], key))
-    b0[i] = min(b0[i], key)
+# points that visit the search cells together: one AVX-512 vector of float32 (measured
+# best of 8..256: larger blocks visit more cells, as a block stops only when all its points
+# are done; smaller ones do not fill the vector)
+_BLOCK = 16
 
 
 @njit(parallel=True, cache=True)
-def _worley_kernel(
+def _worley2(
     coords: np.ndarray,
     offsets: np.ndarray,
     bounds: np.ndarray,
@@ -77,116 +69,135 @@ def _worley_kernel(
     chunks: int,
     out: np.ndarray,
 ) -> None:
-    """F_1..F_kmax of the (d, n) float32 points into out (kmax, n); offsets (m, d) in the
+    """F_1..F_kmax of the (2, n) float32 points into out (kmax, n); offsets (m, d) in the
     mirrored frame with their lower bounds ``bounds`` (m,), in ascending order.
 
-    Blocks of _BLOCK points visit the cells together (the inner loop over points has no
-    branch, so LLVM vectorises it); a block stops at the first cell whose bound is at least
-    the block's largest F_kmax key."""
-    d = coords.shape[0]
-    n = coords.shape[1]
+    Blocks of _BLOCK points visit the cells together: the loop over a block's points has a
+    constant trip count and no branch, so LLVM vectorises it (the cell, fraction and mirror
+    are recomputed per cell: cheaper than loading them); a block stops at the first cell
+    whose bound is at least the block's largest F_kmax key."""
+    n = out.shape[1]  # points (coords has them padded to whole blocks)
     m = offsets.shape[0]
     inf = np.float32(np.inf)
     blocks = (n + _BLOCK - 1) // _BLOCK
     per_chunk = (blocks + chunks - 1) // chunks
     for chunk in prange(chunks):
-        # scratch once per chunk, reused by its blocks
-        fx = np.empty(_BLOCK, np.float32)
-        fy = np.empty(_BLOCK, np.float32)
-        fz = np.zeros(_BLOCK, np.float32)
-        cx = np.empty(_BLOCK, np.int64)
-        cy = np.empty(_BLOCK, np.int64)
-        cz = np.zeros(_BLOCK, np.int64)
-        sx = np.empty(_BLOCK, np.int64)
-        sy = np.empty(_BLOCK, np.int64)
-        sz = np.ones(_BLOCK, np.int64)
-        b0 = np.empty(_BLOCK, np.float32)
-        b1 = np.empty(_BLOCK, np.float32)
-        b2 = np.empty(_BLOCK, np.float32)
-        b3 = np.empty(_BLOCK, np.float32)
-        last = b0 if kmax == 1 else (b1 if kmax == 2 else (b2 if kmax == 3 else b3))
+        # F_1..F_4 keys of the block, row r at r * _BLOCK (one array: constant distances)
+        best = np.empty(4 * _BLOCK, np.float32)
+        row = (kmax - 1) * _BLOCK
         for block in range(chunk * per_chunk, min(blocks, (chunk + 1) * per_chunk)):
             start = block * _BLOCK
             count = min(_BLOCK, n - start)
-            for i in range(count):
-                x = coords[0, start + i]
-                y = coords[1, start + i]
-                cxf = np.floor(x)
-                cyf = np.floor(y)
-                fx[i] = x - cxf
-                fy[i] = y - cyf
-                cx[i] = np.int64(cxf)
-                cy[i] = np.int64(cyf)
-                sx[i] = -1 if fx[i] >= _HALF else 1
-                sy[i] = -1 if fy[i] >= _HALF else 1
-                if d == 3:
-                    z = coords[2, start + i]
-                    czf = np.floor(z)
-                    fz[i] = z - czf
-                    cz[i] = np.int64(czf)
-                    sz[i] = -1 if fz[i] >= _HALF else 1
-                b0[i] = inf
-                b1[i] = inf
-                b2[i] = inf
-                b3[i] = inf
+            best[:] = inf
             for j in range(m):
                 worst = np.float32(0.0)
-                for i in range(count):
-                    worst = max(worst, last[i])
+                for i in range(_BLOCK):
+                    worst = max(worst, best[row + i])
                 if worst <= bounds[j]:
                     break  # no cell from here on can lower any F_kmax of the block
-                ox = offsets[j, 0]
-                oy = offsets[j, 1]
-                if d == 3:
-                    oz = offsets[j, 2]
-                    for i in range(count):
-                        ex = sx[i] * ox
-                        ey = sy[i] * oy
-                        ez = sz[i] * oz
-                        wx, wy, wz = pcg3d(
-                            hash_cell(cx[i] + ex, seed),
-                            hash_cell(cy[i] + ey, seed),
-                            hash_cell(cz[i] + ez, seed),
-                        )
-                        dx = (_HALF + jitter * (hash_to_float(wx) - _HALF)) + (
-                            np.float32(ex) - fx[i]
-                        )
-                        dy = (_HALF + jitter * (hash_to_float(wy) - _HALF)) + (
-                            np.float32(ey) - fy[i]
-                        )
-                        dz = (_HALF + jitter * (hash_to_float(wz) - _HALF)) + (
-                            np.float32(ez) - fz[i]
-                        )
-                        _insert(b0, b1, b2, b3, i, _key3(dx, dy, dz, metric))
-                else:
-                    for i in range(count):
-                        ex = sx[i] * ox
-                        ey = sy[i] * oy
-                        wx, wy = pcg2d(hash_cell(cx[i] + ex, seed), hash_cell(cy[i] + ey, seed))
-                        dx = (_HALF + jitter * (hash_to_float(wx) - _HALF)) + (
-                            np.float32(ex) - fx[i]
-                        )
-                        dy = (_HALF + jitter * (hash_to_float(wy) - _HALF)) + (
-                            np.float32(ey) - fy[i]
-                        )
-                        _insert(b0, b1, b2, b3, i, _key2(dx, dy, metric))
-            for i in range(count):
-                if metric == 0:
-                    out[0, start + i] = np.sqrt(b0[i])
-                    if kmax > 1:
-                        out[1, start + i] = np.sqrt(b1[i])
-                    if kmax > 2:
-                        out[2, start + i] = np.sqrt(b2[i])
-                    if kmax > 3:
-                        out[3, start + i] = np.sqrt(b3[i])
-                else:
-                    out[0, start + i] = b0[i]
-                    if kmax > 1:
-                        out[1, start + i] = b1[i]
-                    if kmax > 2:
-                        out[2, start + i] = b2[i]
-                    if kmax > 3:
-                        out[3, start + i] = b3[i]
+                ox = np.int32(offsets[j, 0])
+                oy = np.int32(offsets[j, 1])
+                for i in range(_BLOCK):
+                    p = start + i  # the caller pads the points to whole blocks
+                    x = coords[0, p]
+                    y = coords[1, p]
+                    cxf = np.floor(x)
+                    cyf = np.floor(y)
+                    fx = x - cxf
+                    fy = y - cyf
+                    ex = -ox if fx >= _HALF else ox
+                    ey = -oy if fy >= _HALF else oy
+                    hx = np.uint32(np.uint32(np.int32(cxf)) + np.uint32(ex) + seed)
+                    hy = np.uint32(np.uint32(np.int32(cyf)) + np.uint32(ey) + seed)
+                    wx, wy = pcg2d(hx, hy)
+                    dx = (_HALF + jitter * (hash_to_float(wx) - _HALF)) + (np.float32(ex) - fx)
+                    dy = (_HALF + jitter * (hash_to_float(wy) - _HALF)) + (np.float32(ey) - fy)
+                    key = _key2(dx, dy, metric)
+                    # the twin's min/max network, top down (old values used)
+                    b0 = best[i]
+                    b1 = best[_BLOCK + i]
+                    b2 = best[2 * _BLOCK + i]
+                    b3 = best[3 * _BLOCK + i]
+                    best[3 * _BLOCK + i] = min(b3, max(b2, key))
+                    best[2 * _BLOCK + i] = min(b2, max(b1, key))
+                    best[_BLOCK + i] = min(b1, max(b0, key))
+                    best[i] = min(b0, key)
+            for r in range(kmax):
+                for i in range(count):
+                    v = best[r * _BLOCK + i]
+                    out[r, start + i] = np.sqrt(v) if metric == 0 else v
+
+
+@njit(parallel=True, cache=True)
+def _worley3(
+    coords: np.ndarray,
+    offsets: np.ndarray,
+    bounds: np.ndarray,
+    kmax: int,
+    metric: int,
+    jitter: np.float32,
+    seed: np.uint32,
+    chunks: int,
+    out: np.ndarray,
+) -> None:
+    """:func:`_worley2` in 3D ((3, n) points, offsets (m, 3))."""
+    n = out.shape[1]  # points (coords has them padded to whole blocks)
+    m = offsets.shape[0]
+    inf = np.float32(np.inf)
+    blocks = (n + _BLOCK - 1) // _BLOCK
+    per_chunk = (blocks + chunks - 1) // chunks
+    for chunk in prange(chunks):
+        # F_1..F_4 keys of the block, row r at r * _BLOCK (one array: constant distances)
+        best = np.empty(4 * _BLOCK, np.float32)
+        row = (kmax - 1) * _BLOCK
+        for block in range(chunk * per_chunk, min(blocks, (chunk + 1) * per_chunk)):
+            start = block * _BLOCK
+            count = min(_BLOCK, n - start)
+            best[:] = inf
+            for j in range(m):
+                worst = np.float32(0.0)
+                for i in range(_BLOCK):
+                    worst = max(worst, best[row + i])
+                if worst <= bounds[j]:
+                    break  # no cell from here on can lower any F_kmax of the block
+                ox = np.int32(offsets[j, 0])
+                oy = np.int32(offsets[j, 1])
+                oz = np.int32(offsets[j, 2])
+                for i in range(_BLOCK):
+                    p = start + i  # the caller pads the points to whole blocks
+                    x = coords[0, p]
+                    y = coords[1, p]
+                    cxf = np.floor(x)
+                    cyf = np.floor(y)
+                    fx = x - cxf
+                    fy = y - cyf
+                    ex = -ox if fx >= _HALF else ox
+                    ey = -oy if fy >= _HALF else oy
+                    hx = np.uint32(np.uint32(np.int32(cxf)) + np.uint32(ex) + seed)
+                    hy = np.uint32(np.uint32(np.int32(cyf)) + np.uint32(ey) + seed)
+                    z = coords[2, p]
+                    czf = np.floor(z)
+                    fz = z - czf
+                    ez = -oz if fz >= _HALF else oz
+                    hz = np.uint32(np.uint32(np.int32(czf)) + np.uint32(ez) + seed)
+                    wx, wy, wz = pcg3d(hx, hy, hz)
+                    dz = (_HALF + jitter * (hash_to_float(wz) - _HALF)) + (np.float32(ez) - fz)
+                    dx = (_HALF + jitter * (hash_to_float(wx) - _HALF)) + (np.float32(ex) - fx)
+                    dy = (_HALF + jitter * (hash_to_float(wy) - _HALF)) + (np.float32(ey) - fy)
+                    key = _key3(dx, dy, dz, metric)
+                    # the twin's min/max network, top down (old values used)
+                    b0 = best[i]
+                    b1 = best[_BLOCK + i]
+                    b2 = best[2 * _BLOCK + i]
+                    b3 = best[3 * _BLOCK + i]
+                    best[3 * _BLOCK + i] = min(b3, max(b2, key))
+                    best[2 * _BLOCK + i] = min(b2, max(b1, key))
+                    best[_BLOCK + i] = min(b1, max(b0, key))
+                    best[i] = min(b0, key)
+            for r in range(kmax):
+                for i in range(count):
+                    v = best[r * _BLOCK + i]
+                    out[r, start + i] = np.sqrt(v) if metric == 0 else v
 
 
 _TABLES: dict[tuple[int, str, int], tuple[np.ndarray, np.ndarray]] = {}
@@ -215,12 +226,18 @@ def _points(axes: tuple[Any, ...]) -> tuple[np.ndarray, tuple[int, ...]]:
 def _distances(coords: np.ndarray, kmax: int, metric: str, jitter: float, seed: int) -> np.ndarray:
     """(kmax, n) float32 F_1..F_kmax, as ``worley_noise._distances``."""
     offsets, bounds = _search_table(coords.shape[0], metric, kmax)
-    out = np.empty((kmax, coords.shape[1]), dtype=F32)
+    n = coords.shape[1]
+    out = np.empty((kmax, n), dtype=F32)
+    if n == 0:
+        return out
+    # whole blocks (the last point repeated): a clamped index would stop the vectorising
+    padded = -(-n // _BLOCK) * _BLOCK
+    if padded != n:
+        coords = np.concatenate([coords, np.repeat(coords[:, -1:], padded - n, axis=1)], axis=1)
     chunks = 8 * numba.get_num_threads()
     metric_index = _METRIC[metric]
-    _worley_kernel(
-        coords, offsets, bounds, kmax, metric_index, F32(jitter), seed_term(seed), chunks, out
-    )
+    kernel = _worley2 if coords.shape[0] == 2 else _worley3
+    kernel(coords, offsets, bounds, kmax, metric_index, F32(jitter), seed_term(seed), chunks, out)
     return out
 
 
