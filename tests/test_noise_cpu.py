@@ -1,8 +1,8 @@
 """The compiled CPU backend (noise/cpu: lattice and fractal kernels) against the NumPy twins.
 
 Every kind, dimension and option combination at random points, through the public API with
-``backend="cpu"``: same dtype, same shape, values within 1e-4 (they are in fact bit-equal:
-the kernels do the twins' float32 arithmetic in the same order). The GLSL side is covered
+``backend="cpu"``: same dtype, same shape, values within 1e-4 (simplex is bit-equal; value
+and Perlin differ by float rounding, ~1e-7, from their fastmath kernels). The GLSL side is covered
 by the twins' own parity tests, so cpu == numpy closes the triangle.
 """
 

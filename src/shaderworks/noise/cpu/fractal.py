@@ -3,7 +3,8 @@
 The octave loop of :mod:`shaderworks.noise.fractal` with each octave's base noise from the
 compiled kernel (:mod:`shaderworks.noise.cpu.lattice`) and the per-octave bookkeeping
 (shaping, weighting, the coordinate scaling) in one parallel Numba pass, all float32 in the
-twin's order, so the sums equal the NumPy twin's bit for bit. A base kind without a CPU
+twin's order, so the sums equal the NumPy twin's to float rounding (bit for bit over
+simplex noise, whose kernel does not use fastmath). A base kind without a CPU
 kernel falls back to :func:`shaderworks.noise.cpu.evaluate` (its NumPy twin).
 """
 

@@ -2,9 +2,10 @@
 (plain and periodic, with analytic gradients), in 1D-4D.
 
 Each kernel is the float32 arithmetic of its NumPy twin (``value_noise.py``,
-``perlin_noise.py``, ``simplex_noise.py``) in the same order, per point, with the same
-uint32 hashes, run over the points in parallel (``prange``). No ``fastmath``: reassociation
-could move a point across a cell or simplex boundary differently from the twin. The public
+``perlin_noise.py``, ``simplex_noise.py``) written in the same order, per point, with the same
+uint32 hashes, run over the points in parallel (``prange``). Value and Perlin noise use
+``fastmath`` (their cells come from the input alone, so it only changes float rounding, ~1e-7);
+simplex noise does not (reassociating the skew could pick another simplex). The public
 wrappers check the options with the twins' own checks, so errors are the same too.
 """
 
@@ -39,6 +40,10 @@ _HALF = np.float32(0.5)
 _TO_SIGNED = np.float32(2.0 / 16777216.0)
 _SLOPE = np.float32(2.0 / 15.0)
 _MASK = np.int64(0xFFFFFFFF)
+# fastmath for value and Perlin noise only: their cells come from floor(input) alone, so
+# reordered float arithmetic moves values by float rounding (~1e-7), never to another cell.
+# Simplex noise picks its simplex from skewed sums and stays exact (no fastmath).
+_FAST = True
 
 # --- hashes from per-axis linear states (value_noise.hash_states, one point at a time)
 
@@ -132,7 +137,7 @@ def _fade(t: Any, mode: int) -> Any:
 # --- value noise
 
 
-@njit(parallel=True, cache=True)
+@njit(parallel=True, fastmath=_FAST, cache=True)
 def _value1(x, out, mul, add, mode):
     for i in prange(out.size):
         fx, lx, hx = _axis(x[i], mul, add, 0)
@@ -140,7 +145,7 @@ def _value1(x, out, mul, add, mode):
         out[i] = _lerp(_signed(_h1(lx)), _signed(_h1(hx)), u)
 
 
-@njit(parallel=True, cache=True)
+@njit(parallel=True, fastmath=_FAST, cache=True)
 def _value2(x, y, out, mul, add, mode):
     for i in prange(out.size):
         fx, lx, hx = _axis(x[i], mul, add, 0)
@@ -152,7 +157,7 @@ def _value2(x, y, out, mul, add, mode):
         out[i] = _lerp(a, b, v)
 
 
-@njit(parallel=True, cache=True)
+@njit(parallel=True, fastmath=_FAST, cache=True)
 def _value3(x, y, z, out, mul, add, mode):
     for i in prange(out.size):
         fx, lx, hx = _axis(x[i], mul, add, 0)
@@ -177,7 +182,7 @@ def _value4_cube(lx, hx, ly, hy, lz, hz, sw, u, v, t):
     return _lerp(_lerp(a, b, v), _lerp(c, d, v), t)
 
 
-@njit(parallel=True, cache=True)
+@njit(parallel=True, fastmath=_FAST, cache=True)
 def _value4(x, y, z, w, out, mul, add, mode):
     for i in prange(out.size):
         fx, lx, hx = _axis(x[i], mul, add, 0)
@@ -223,7 +228,7 @@ def _ramp4(h, dx, dy, dz, dw):
     return np.float32(_G4[k, 0] * dx + _G4[k, 1] * dy + _G4[k, 2] * dz + _G4[k, 3] * dw)
 
 
-@njit(parallel=True, cache=True)
+@njit(parallel=True, fastmath=_FAST, cache=True)
 def _perlin1(x, out, mul, add, mode, scale):
     for i in prange(out.size):
         fx, lx, hx = _axis(x[i], mul, add, 0)
@@ -232,7 +237,7 @@ def _perlin1(x, out, mul, add, mode, scale):
         out[i] = r * scale
 
 
-@njit(parallel=True, cache=True)
+@njit(parallel=True, fastmath=_FAST, cache=True)
 def _perlin2(x, y, out, mul, add, mode, scale, px, py):
     for i in prange(out.size):
         fx, lx, hx = _axis(x[i], mul, add, px)
@@ -246,7 +251,7 @@ def _perlin2(x, y, out, mul, add, mode, scale, px, py):
         out[i] = _lerp(a, b, v) * scale
 
 
-@njit(parallel=True, cache=True)
+@njit(parallel=True, fastmath=_FAST, cache=True)
 def _perlin3(x, y, z, out, mul, add, mode, scale, px, py, pz):
     for i in prange(out.size):
         fx, lx, hx = _axis(x[i], mul, add, px)
@@ -285,7 +290,7 @@ def _perlin4_cube(lx, hx, ly, hy, lz, hz, sw, fx, fy, fz, dw, u, v, t):
     return _lerp(_lerp(a, b, v), _lerp(c, d, v), t)
 
 
-@njit(parallel=True, cache=True)
+@njit(parallel=True, fastmath=_FAST, cache=True)
 def _perlin4(x, y, z, w, out, mul, add, mode, scale):
     for i in prange(out.size):
         fx, lx, hx = _axis(x[i], mul, add, 0)
