@@ -24,8 +24,9 @@ _SHAPES = {"fbm": _FBM, "turbulence": _TURBULENCE, "ridged": _RIDGED}
 
 
 @njit(parallel=True, cache=True)
-def _accumulate(total, value, amplitude, shape):
-    """total += amplitude * shaped(value), as fractal._sum does it."""
+def _octave(total, value, amplitude, shape, points, lacunarity):
+    """total += amplitude * shaped(value), then points *= lacunarity, as fractal._sum does
+    it: one parallel pass per octave (each pass waits for its slowest thread)."""
     for i in prange(total.size):
         v = value[i]
         if shape == 1:
@@ -34,13 +35,8 @@ def _accumulate(total, value, amplitude, shape):
             ridge = np.float32(np.float32(1.0) - abs(v))
             v = np.float32(ridge * ridge)
         total[i] = np.float32(total[i] + np.float32(amplitude * v))
-
-
-@njit(parallel=True, cache=True)
-def _scale(coord, factor):
-    """coord *= factor in place (the twin's ``c * lac``, float32)."""
-    for i in prange(coord.size):
-        coord[i] = np.float32(coord[i] * factor)
+        for k in range(points.shape[0]):
+            points[k, i] = np.float32(points[k, i] * lacunarity)
 
 
 @njit(parallel=True, cache=True)
@@ -62,9 +58,10 @@ def _sum(
     _twin.check_fractal_options(octaves, lacunarity, persistence)
     period = _twin._tileable(options, kind, lacunarity)
     numpy_base = _twin._base(kind)  # also checks the kind, with the twin's message
-    arrays = _twin._coordinates(*coords)  # float32 copies of the broadcast shape
+    arrays = _twin._coordinates(*coords)  # float32 arrays of the broadcast shape
     out_shape = arrays[0].shape
-    flat = [np.ascontiguousarray(a).ravel() for a in arrays]
+    points = np.stack([a.ravel() for a in arrays])  # (d, n), a copy: scaled in place
+    flat = list(points)
     _load()
     base = _REGISTRY.get(kind)
     lac = F32(lacunarity)
@@ -81,12 +78,9 @@ def _sum(
             value = base(*flat, seed=octave_seed, **options)
         else:
             value = numpy_base(*flat, seed=octave_seed, **options)
-        _accumulate(
-            total, np.ascontiguousarray(value, dtype=F32).ravel(), amplitude, _SHAPES[shape]
-        )
+        value = np.ascontiguousarray(value, dtype=F32).ravel()
+        _octave(total, value, amplitude, _SHAPES[shape], points, lac)
         norm = F32(norm + amplitude)
-        for c in flat:
-            _scale(c, lac)
         amplitude = F32(amplitude * per)
     _divide(total, norm)
     return total.reshape(out_shape)
