@@ -212,3 +212,22 @@ def test_noise_points_with_several_outputs() -> None:
     want_value, want_grad = noise.simplex(xy[0], xy[1], grad=True)
     np.testing.assert_allclose(value, want_value, atol=1e-4)
     np.testing.assert_allclose(grad, want_grad, atol=2e-3)
+
+
+def test_cli_project_mp4_goes_through_the_conversion(tmp_path: Path) -> None:
+    """A project's MP4 (examples/animated) shows its float frames within H.264's tolerance."""
+    from shaderworks.project.runner import ProjectRunner
+
+    project = Path(__file__).resolve().parents[1] / "examples" / "animated"
+    out = tmp_path / "p.mp4"
+    argv = ["render", str(project), "--frames", "3", "--fps", "10", "--size", "64x48"]
+    assert main([*argv, "-o", str(out)]) == 0
+    runner = ProjectRunner.open(project, size=(64, 48))
+    runner.animation_frames = 3
+    video = _decoded(out)
+    assert video.shape == (3, 48, 64, 3)
+    for i in range(3):
+        want = np.clip(runner.render_frame(i, fps=10.0)[:, :, :3], 0, 1)
+        error = np.abs(video[i] - want)
+        assert error.mean() < 0.02, (i, error.mean())
+        assert np.percentile(error, 99) < 0.1, (i, np.percentile(error, 99))

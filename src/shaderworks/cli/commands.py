@@ -68,10 +68,6 @@ def yuv420p_frames(renderer: Renderer, calls: Iterable[dict[str, Any]]) -> Itera
     import numpy as np
 
     from shaderworks.diagnose import coverage_warning
-    from shaderworks.gl.yuv import yuv420p_frames as converted
-    from shaderworks.io.writers import Yuv420Frame
-
-    size = renderer.spec.size
 
     def drawn() -> Iterator[Any]:  # moderngl textures (cli/ does not import moderngl)
         for call in calls:
@@ -80,8 +76,35 @@ def yuv420p_frames(renderer: Renderer, calls: Iterable[dict[str, Any]]) -> Itera
             coverage_warning(np.zeros((1, 1, 3), np.uint8), samples=renderer._samples)
             yield renderer.target.texture()
 
-    for data in converted(drawn(), size):
+    return _converted(drawn(), renderer.spec.size)
+
+
+def _converted(textures: Iterator[Any], size: tuple[int, int]) -> Iterator[Yuv420Frame]:
+    from shaderworks.gl.yuv import yuv420p_frames as converted
+    from shaderworks.io.writers import Yuv420Frame
+
+    for data in converted(textures, size):
         yield Yuv420Frame(data, size)
+
+
+def _runner_yuv420p(runner: ProjectRunner, frames: int, fps: float) -> Iterator[Yuv420Frame] | None:
+    """A project's frames as yuv420p (see :func:`yuv420p_frames`), or None where its output
+    is a depth, layered or cube attachment, or its width is not one the conversion takes."""
+    from shaderworks.gl.yuv import supported
+
+    output = runner.project.output
+    target = runner.target(output.target)
+    if output.attachment == "depth" or target.layered or target.cube:
+        return None
+    if not supported(target.size):
+        return None
+
+    def drawn() -> Iterator[Any]:
+        for i in range(frames):
+            runner.run_frame(i, fps=fps)
+            yield runner.target(output.target).texture(output.attachment or None)
+
+    return _converted(drawn(), target.size)
 
 
 def _draw_from_args(args: argparse.Namespace):  # noqa: ANN202
@@ -324,8 +347,11 @@ def _write_runner(runner: ProjectRunner, output: Path, frames: int, fps: float) 
 
     runner.animation_frames = frames  # a turntable orbits once over what is rendered
     read = runner.render_frame_uint8 if eight_bit_output(output) else runner.render_frame
+    yuv = _runner_yuv420p(runner, frames, fps) if output.suffix.lower() == ".mp4" else None
     if output_kind(output) == "image" and frames == 1:
         write_image(output, read(0, fps=fps))
+    elif yuv is not None:
+        render_animation(yuv, frames, output, fps)
     else:
         render_animation((read(i, fps=fps) for i in range(frames)), frames, output, fps)
     print(output)

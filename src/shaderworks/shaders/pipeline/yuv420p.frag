@@ -7,7 +7,7 @@
 // Y rows, without it the chroma rows (each draw limited to its rows by the viewport). Rows are taken from the top of the image (GL's
 // row 0 is the bottom), so the frame needs no flip; an odd size is padded by repeating the
 // last column or row. BT.601, limited range: what ffmpeg applies to rgb24 input by default.
-uniform sampler2D image;  // the rendered colour, 8-bit
+uniform sampler2D image;  // the rendered colour (8-bit, or float: clamped to [0, 1])
 uniform ivec2 size;       // the image's width and height
 uniform ivec2 padded;     // both rounded up to even
 out vec4 bytes;
@@ -15,7 +15,8 @@ out vec4 bytes;
 vec3 top_down(int x, int y)
 {
     ivec2 p = min(ivec2(x, y), size - 1);
-    return texelFetch(image, ivec2(p.x, size.y - 1 - p.y), 0).rgb;
+    // clamped as an 8-bit read-back is (a project may output a float target)
+    return clamp(texelFetch(image, ivec2(p.x, size.y - 1 - p.y), 0).rgb, 0.0, 1.0);
 }
 
 float luma(int x, int y)
