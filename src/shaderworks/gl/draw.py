@@ -379,8 +379,10 @@ def _builtin_plan(compiled: CompiledProgram) -> list[tuple[str, UniformInfo, str
         plan.append((name, info, fed_type))
     vertex = compiled.stages.get("vertex")
     fullscreen = vertex is not None and vertex.name.startswith("<fullscreen")
-    if fullscreen and "ProjectionMatrix" in compiled.uniforms and (
-        "CameraMatrix" not in compiled.uniforms
+    if (
+        fullscreen
+        and "ProjectionMatrix" in compiled.uniforms
+        and ("CameraMatrix" not in compiled.uniforms)
     ):
         # the lecture's rule (world-to-clip when CameraMatrix is unused) is meant for mesh
         # passes; a screen-space pass projecting camera-space points wants the projection alone
