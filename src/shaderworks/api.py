@@ -33,7 +33,7 @@ from shaderworks.gl.targets import check_size, lease_target, return_target
 from shaderworks.gl.textures import array_texture, sampler_defaults, texture_for_sampler
 from shaderworks.glsl.source import ShaderSource, check_include_dirs
 from shaderworks.image import Image, as_image
-from shaderworks.scene.camera import Camera, parse_camera
+from shaderworks.scene.camera import Camera, camera_option
 from shaderworks.scene.frame import FrameMatrices, FrameState
 from shaderworks.scene.light import Light
 from shaderworks.scene.mesh import Mesh
@@ -107,18 +107,6 @@ def _default_camera(mesh: Mesh, aspect: float) -> Camera:
         _CAMERA_CACHE.clear()
     _CAMERA_CACHE[key] = (weakref.ref(mesh), camera)
     return camera
-
-
-def _camera(value: object, place: str = "camera") -> Camera | None:
-    if value is None or isinstance(value, Camera):
-        return value
-    if isinstance(value, str):
-        return parse_camera(value, place=place)
-    raise InputError(
-        f"expected a Camera or a camera string, got {type(value).__name__} {value!r}",
-        place=place,
-        hint="camera='eye=0,0,3;target=0,0,0;fov=45' or sw.Camera(eye=(0, 0, 3))",
-    )
 
 
 class DrawOptions(TypedDict, total=False):
@@ -245,7 +233,7 @@ def make_draw(
     if camera is None:
         resolved_camera = _default_camera(resolved_mesh, width / height)
     else:
-        resolved_camera = _camera(camera, camera_place)
+        resolved_camera = camera_option(camera, camera_place)
     state = gl_draw.PassState(
         clear=clear, depth_test=depth_test, cull=cull, blend=blend, point_size=point_size
     )

@@ -68,7 +68,7 @@ from shaderworks.glsl.source import ShaderSource
 from shaderworks.image import Image, as_image
 from shaderworks.io.images import load_texture_image, load_texture_volume
 from shaderworks.project.schema import Pass, Project, load_project
-from shaderworks.scene.camera import Camera, parse_camera, perspective
+from shaderworks.scene.camera import Camera, camera_option, perspective
 from shaderworks.scene.frame import FrameMatrices, FrameState
 from shaderworks.scene.light import Light
 from shaderworks.scene.mesh import Mesh, load_mesh
@@ -167,7 +167,7 @@ class ProjectRunner:
         self.uniforms_place = uniforms_place
         self.extra_uniforms = dict(uniforms or {})
         self.extra_defines = {k: str(v) for k, v in (defines or {}).items()}
-        self.camera_override = _camera_option(camera, camera_place)
+        self.camera_override = camera_option(camera, camera_place)
         self.turntable = turntable
         # frames of the animation being rendered (the CLI's --frames); None: the project's
         self.animation_frames: int | None = None
@@ -738,18 +738,6 @@ def resize_project(project: Project, size: tuple[int, int]) -> Project:
             target = replace(target, size=new_size)
         targets[name] = target
     return replace(project, size=new_size, targets=targets)
-
-
-def _camera_option(value: object, place: str) -> Camera | None:
-    if value is None or isinstance(value, Camera):
-        return value
-    if isinstance(value, str):
-        return parse_camera(value, place=place)
-    raise InputError(
-        f"expected a Camera or a camera string, got {type(value).__name__} {value!r}",
-        place=place,
-        hint="camera='eye=0,0,3;target=0,0,0;fov=45' or sw.Camera(eye=(0, 0, 3))",
-    )
 
 
 RENDER_PROJECT_OPTIONS = ("frame", "size", "uniforms", "defines", "camera", "turntable")

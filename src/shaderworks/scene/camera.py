@@ -327,3 +327,17 @@ def parse_camera(text: str, *, base: Camera | None = None, place: str = "--camer
 def _show_vector(vector: np.ndarray) -> str:
     """``(0, 1, 0)``: plain numbers for messages (not NumPy reprs)."""
     return "(" + ", ".join(f"{float(x):.6g}" for x in vector) + ")"
+
+
+def camera_option(value: object, place: str = "camera") -> Camera | None:
+    """A ``camera=`` option as a :class:`Camera`: None, a Camera, or a camera string
+    (:func:`parse_camera`); anything else is an :class:`InputError` naming ``place``."""
+    if value is None or isinstance(value, Camera):
+        return value
+    if isinstance(value, str):
+        return parse_camera(value, place=place)
+    raise InputError(
+        f"expected a Camera or a camera string, got {type(value).__name__} {value!r}",
+        place=place,
+        hint="camera='eye=0,0,3;target=0,0,0;fov=45' or sw.Camera(eye=(0, 0, 3))",
+    )
