@@ -35,18 +35,26 @@ def register(kind: str) -> Callable[[Callable[..., Any]], Callable[..., Any]]:
     return add
 
 
+_NUMBA: list[bool] = []  # whether Numba can be imported, asked once per process
+
+
 def available() -> bool:
     """Whether Numba can be imported (the CPU backend compiles with it)."""
-    return importlib.util.find_spec("numba") is not None
+    if not _NUMBA:
+        _NUMBA.append(importlib.util.find_spec("numba") is not None)
+    return _NUMBA[0]
 
 
 _WARNED: list[bool] = []
+_LOADED: list[bool] = []
 
 
 def _load() -> None:
-    for name in _MODULES:
-        if importlib.util.find_spec(f"shaderworks.noise.cpu.{name}") is not None:
+    """Import the kernel modules (they register their kinds), once: evaluate is a hot path."""
+    if not _LOADED:
+        for name in _MODULES:
             importlib.import_module(f"shaderworks.noise.cpu.{name}")
+        _LOADED.append(True)
 
 
 def evaluate(
