@@ -276,24 +276,14 @@ def _glslviewer_runner(args: argparse.Namespace):  # noqa: ANN202
 
 
 def _non_set_places(args: argparse.Namespace) -> dict[str, str]:
-    """The uniforms given by --texture or --channel<n>, and that flag (for messages)."""
-    return {
-        name: flag
-        for name in uniform_values(args)
-        if not (flag := _flag_of(name, args)).startswith("--set")
-    }
-
-
-def _flag_of(name: str, args: argparse.Namespace) -> str:
-    """The option that gave uniform ``name``: ``--texture`` (u_tex<n>), ``--channel<n>``,
-    or ``--set NAME``."""
-    if name in parse_sets(args.sets):
-        return f"--set {name}"
-    if name in texture_values(args):
-        return "--texture"
-    if name in channel_values(args):
-        return f"--channel{name[len('iChannel') :]}"
-    return f"--set {name}"
+    """The uniforms given by --texture or --channel<n> (not by --set), and that flag, for
+    messages."""
+    by_hand = parse_sets(args.sets)
+    places = {name: "--texture" for name in texture_values(args) if name not in by_hand}
+    for name in channel_values(args):
+        if name not in by_hand:
+            places[name] = f"--channel{name[len('iChannel') :]}"
+    return places
 
 
 def _refuse_output_over_inputs(output: Path, args: argparse.Namespace) -> None:
@@ -317,7 +307,10 @@ def _refuse_output_over_inputs(output: Path, args: argparse.Namespace) -> None:
         )
         if value
     ]
-    inputs += [(_flag_of(name, args), value) for name, value in uniform_values(args).items()]
+    flags = _non_set_places(args)
+    inputs += [
+        (flags.get(name, f"--set {name}"), value) for name, value in uniform_values(args).items()
+    ]
     if args.project:
         project = Path(args.project)
         inputs.append(
