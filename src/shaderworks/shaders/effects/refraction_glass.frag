@@ -27,6 +27,7 @@ uniform sampler2D FrontLayer;  // ... and of the front faces
 #define REFRACTION_FRONT_LAYER FrontLayer
 #endif
 #include <shaderworks/effects/refraction_exit_search.glsl>
+#include <shaderworks/effects/view_to_uv.glsl>
 #include <shaderworks/effects/refraction_fresnel_exact.glsl>
 #include <shaderworks/effects/refraction_fresnel_schlick.glsl>
 
@@ -45,7 +46,7 @@ layout(location = 2) out vec4 Info;
 // The outward normal of the surface the search ended on (camera space).
 vec3 exit_normal(vec3 q, vec3 d)
 {
-    vec2 uv = refraction_project(ProjectionMatrix, q);
+    vec2 uv = view_to_uv(q, ProjectionMatrix).xy;
     vec4 back = refraction_layer_sample(BackLayer, uv);
     vec3 n = back.xyz;
 #if REFRACTION_BOUNCES > 0

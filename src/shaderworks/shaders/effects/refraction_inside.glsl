@@ -8,12 +8,12 @@
 //   may head back towards the eye).
 #ifndef SW_REFRACTION_INSIDE
 #define SW_REFRACTION_INSIDE
-#include <shaderworks/effects/refraction_project.glsl>
+#include <shaderworks/effects/view_to_uv.glsl>
 #include <shaderworks/effects/refraction_layer_sample.glsl>
 bool refraction_inside(vec3 p, mat4 projection, sampler2D back_layer)
 {
     if (p.z >= 0.0) return false;
-    vec2 uv = refraction_project(projection, p);
+    vec2 uv = view_to_uv(p, projection).xy;
     if (any(lessThan(uv, vec2(0.0))) || any(greaterThan(uv, vec2(1.0)))) return false;
     float depth = -p.z;
     float back = refraction_layer_sample(back_layer, uv).w;
